@@ -1,0 +1,93 @@
+# Build of nonplanar_slicer: the ROS-free core library, the CLI, the tests and the ROS interfaces.
+cmake_minimum_required(VERSION 3.16)
+project(nonplanar_slicer CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msgs shape_msgs)
+find_package(Eigen3 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(assimp REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
+find_package(Threads REQUIRED)
+
+add_message_files(DIRECTORY msg FILES SurfaceReport.msg)
+add_service_files(DIRECTORY srv FILES Slice.srv)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs shape_msgs)
+catkin_package(CATKIN_DEPENDS message_runtime std_msgs geometry_msgs shape_msgs)
+
+# The core never includes ROS. Debian installs ROS headers in /usr/include, so include paths
+# cannot keep them out; this check fails the build instead when a core file names one.
+add_custom_target(check_core_has_no_ros
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_layering ${CMAKE_CURRENT_SOURCE_DIR}
+  COMMENT "Checking that the core does not include ROS headers")
+
+# The core: one static library per folder, so each stage builds and tests alone.
+# Folder and the core folders it depends on:
+set(NPS_MODULES geometry io config slicing toolpaths gcode pipeline)
+set(NPS_DEPS_geometry "")
+set(NPS_DEPS_io geometry)
+set(NPS_DEPS_config "")
+set(NPS_DEPS_slicing geometry)
+set(NPS_DEPS_toolpaths geometry slicing config)
+set(NPS_DEPS_gcode toolpaths config geometry)
+set(NPS_DEPS_pipeline geometry io config slicing toolpaths gcode)
+foreach(module ${NPS_MODULES})
+  file(GLOB MODULE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/*.cpp)
+  add_library(nps_${module} STATIC ${MODULE_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/src/common/empty.cpp)
+  add_dependencies(nps_${module} check_core_has_no_ros)
+  target_include_directories(nps_${module} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_compile_options(nps_${module} PRIVATE -Wall -Wextra)
+  target_link_libraries(nps_${module} PUBLIC Eigen3::Eigen PkgConfig::POLYCLIPPING TBB::tbb
+    assimp::assimp yaml-cpp Threads::Threads)
+  foreach(dep ${NPS_DEPS_${module}})
+    target_link_libraries(nps_${module} PUBLIC nps_${dep})
+  endforeach()
+endforeach()
+add_library(nps_core INTERFACE)
+target_link_libraries(nps_core INTERFACE nps_pipeline)
+
+add_executable(nps_slice tools/nps_slice.cpp)
+target_link_libraries(nps_slice PRIVATE nps_core)
+set_target_properties(nps_slice PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+
+# Meshes the tests (and the model tool) build themselves.
+file(GLOB SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/support/*.cpp)
+add_library(nps_test_support STATIC ${SUPPORT_SOURCES})
+target_include_directories(nps_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/test)
+target_link_libraries(nps_test_support PUBLIC nps_io nps_geometry)
+
+add_executable(nps_make_models tools/nps_make_models.cpp)
+target_link_libraries(nps_make_models PRIVATE nps_test_support)
+set_target_properties(nps_make_models PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+
+# One gtest executable per core folder: test/<folder>/*.cpp -> test_<folder>.
+if(CATKIN_ENABLE_TESTING OR NOT DEFINED CATKIN_ENABLE_TESTING)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  foreach(folder geometry io slicing toolpaths gcode config pipeline)
+    file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/${folder}/*.cpp)
+    if(TEST_SOURCES)
+      add_executable(test_${folder} ${TEST_SOURCES})
+      target_link_libraries(test_${folder} PRIVATE nps_${folder} nps_test_support GTest::gtest_main)
+      target_compile_definitions(test_${folder} PRIVATE
+        NPS_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}" NPS_CLI="$<TARGET_FILE:nps_slice>")
+      if(folder STREQUAL "pipeline")
+        add_dependencies(test_${folder} nps_slice)
+      endif()
+      gtest_discover_tests(test_${folder} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+        DISCOVERY_TIMEOUT 60)
+    endif()
+  endforeach()
+endif()
+
+install(TARGETS nps_slice RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY config urdf launch models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

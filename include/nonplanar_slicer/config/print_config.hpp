@@ -1,0 +1,133 @@
+// Every user option of the slicer, typed, with units in the names, and how profiles set them.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace nps {
+
+enum class InfillPattern { Rectilinear, Grid, Concentric };
+enum class SeamPosition { Nearest, Aligned, Rear };
+
+// Flat on purpose: the YAML keys are these member names, so profiles, --set and the ROS
+// service all speak the same words. Stages take narrower option structs built from this.
+struct PrintConfig {
+  // Layers
+  double layer_height_mm = 0.2;
+  double first_layer_height_mm = 0.3;
+
+  // Machine
+  std::string printer_name = "generic";
+  double nozzle_diameter_mm = 0.4;
+  double filament_diameter_mm = 1.75;
+  double filament_density_g_cm3 = 1.24;  // PLA; only for the filament weight in the G-code footer
+  std::array<double, 2> bed_size_mm = {200.0, 200.0};
+  double max_print_height_mm = 200.0;
+
+  // Extrusion
+  double extrusion_width_mm = 0.45;
+  double first_layer_extrusion_width_mm = 0.0;  // 0: same as extrusion_width_mm
+  double extrusion_multiplier = 1.0;
+  int perimeters = 2;
+  bool external_perimeters_first = false;
+  bool gap_fill = true;
+  int top_solid_layers = 3;
+  int bottom_solid_layers = 3;
+  double infill_density_percent = 20.0;
+  InfillPattern infill_pattern = InfillPattern::Rectilinear;
+  double infill_angle_deg = 45.0;          // rectilinear alternates this and +90 per layer
+  double infill_overlap_percent = 15.0;    // of extrusion width, infill into the perimeters
+  SeamPosition seam_position = SeamPosition::Aligned;
+  double resolution_mm = 0.0125;           // Douglas-Peucker tolerance
+
+  // Skirt and brim
+  int skirts = 1;
+  double skirt_distance_mm = 6.0;
+  int skirt_height_layers = 1;
+  double brim_width_mm = 0.0;
+
+  // Speeds
+  double perimeter_speed_mm_s = 45.0;
+  double external_perimeter_speed_mm_s = 30.0;
+  double gap_fill_speed_mm_s = 20.0;
+  double infill_speed_mm_s = 60.0;
+  double solid_infill_speed_mm_s = 45.0;
+  double top_solid_infill_speed_mm_s = 30.0;
+  double skirt_speed_mm_s = 30.0;
+  double first_layer_speed_mm_s = 20.0;
+  double travel_speed_mm_s = 150.0;
+
+  // Retraction
+  double retract_length_mm = 1.0;
+  double retract_speed_mm_s = 35.0;
+  double retract_lift_mm = 0.0;
+  double retract_before_travel_mm = 2.0;  // shorter travels do not retract
+
+  // Temperatures and cooling
+  int temperature_c = 210;
+  int first_layer_temperature_c = 215;
+  int bed_temperature_c = 60;
+  int first_layer_bed_temperature_c = 60;
+  int fan_speed_percent = 100;
+  int fan_start_layer = 2;  // 1-based layer from which the fan runs
+
+  // G-code
+  bool use_relative_e_distances = false;
+  // Templates; {temperature_c}, {bed_temperature_c}, {first_layer_temperature_c},
+  // {first_layer_bed_temperature_c} and any other numeric key in braces are replaced.
+  std::string start_gcode = "G28 ; home all axes\nG1 Z5 F5000 ; lift nozzle\n";
+  std::string end_gcode = "M104 S0 ; heater off\nM140 S0 ; bed off\nM107 ; fan off\nG28 X0 ; home X\nM84 ; motors off\n";
+
+  // Machine limits, used for the time estimate (and later for the Z speed limit)
+  double machine_max_feedrate_x_mm_s = 300.0;
+  double machine_max_feedrate_y_mm_s = 300.0;
+  double machine_max_feedrate_z_mm_s = 12.0;
+  double machine_max_feedrate_e_mm_s = 120.0;
+  double machine_max_acceleration_x_mm_s2 = 3000.0;
+  double machine_max_acceleration_y_mm_s2 = 3000.0;
+  double machine_max_acceleration_z_mm_s2 = 100.0;
+  double machine_max_acceleration_e_mm_s2 = 5000.0;
+  double machine_acceleration_mm_s2 = 1500.0;  // default acceleration of printing moves
+  double machine_max_jerk_xy_mm_s = 10.0;
+  double machine_max_jerk_z_mm_s = 0.4;
+  double machine_max_jerk_e_mm_s = 5.0;
+
+  // Placement of the part
+  double scale = 1.0;
+  std::array<double, 3> rotation_deg = {0.0, 0.0, 0.0};  // about X, then Y, then Z
+  std::array<double, 3> translation_mm = {0.0, 0.0, 0.0};  // used when center_on_bed is false
+  bool center_on_bed = true;
+
+  // Resource limits (untrusted input)
+  long max_facets = 20000000;
+  long max_file_size_mb = 2048;
+};
+
+// Reads the YAML profile at 'path' over the defaults. Unknown keys, wrong types and values out
+// of range are InputErrors naming the file, the key and the allowed range.
+PrintConfig load_profile(const std::string& path);
+
+// Applies YAML text (same keys as a profile) over 'config'; 'source' names it in errors.
+void apply_yaml(PrintConfig& config, const std::string& yaml_text, const std::string& source);
+
+// Sets one option from its text form ("layer_height_mm", "0.3"), as the CLI's --set does.
+void set_option(PrintConfig& config, const std::string& key, const std::string& value);
+
+// Checks ranges and combinations (layer height within the nozzle, something to print, ...);
+// throws InputError with the key(s) and the allowed range.
+void validate(const PrintConfig& config);
+
+// Finds a profile by name under 'profiles_dir' ("ultimaker2" -> profiles_dir/ultimaker2.yaml)
+// or takes 'name_or_path' as a file path; throws InputError listing the known names.
+std::string resolve_profile_path(const std::string& name_or_path, const std::string& profiles_dir);
+
+// Every option key with its type and range, for --help and error messages.
+struct OptionInfo {
+  std::string key;
+  std::string type;   // "float", "int", "bool", "string", "enum", "float[2]", "float[3]"
+  std::string range;  // "0.01..10", "rectilinear | grid | concentric", ...
+};
+std::vector<OptionInfo> list_options();
+
+}  // namespace nps

@@ -1,0 +1,45 @@
+// Toolpaths of a layer: extrusion paths in 3D millimetres, tagged with their feature.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "nonplanar_slicer/geometry/point.hpp"
+
+namespace nps {
+
+// What a path prints; decides speed, G-code ;TYPE: comment and marker colour.
+enum class ExtrusionRole {
+  ExternalPerimeter,  // outermost wall, visible on the part
+  Perimeter,          // inner walls
+  GapFill,            // single lines in gaps too narrow for two walls
+  InternalInfill,     // sparse infill
+  SolidInfill,        // internal solid shells
+  TopSolidInfill,     // the visible top surface
+  BottomSolidInfill,  // the surface on the bed or over air
+  Skirt,              // priming loops around the part
+  Brim,               // adhesion loops attached to the first layer
+};
+
+// The ;TYPE: comment PrusaSlicer's G-code viewer reads for 'role' ("External perimeter", ...).
+const char* role_name(ExtrusionRole role);
+
+struct ExtrusionPath {
+  ExtrusionRole role = ExtrusionRole::Perimeter;
+  std::vector<Vec3> points;  // mm; a closed loop repeats its first point at the end
+  double width_mm = 0.45;    // extrusion width
+  double height_mm = 0.2;    // layer height the line fills
+  bool closed = false;       // a loop: ordering may start it at any vertex (seam)
+  // Multiplies the extruded volume (flow correction of later stages); 1 for planar paths.
+  double flow_factor = 1.0;
+};
+
+// Everything printed at one layer, in print order once ordered.
+struct LayerToolpaths {
+  int index = 0;
+  double z_mm = 0.0;       // top of the layer
+  double height_mm = 0.0;  // thickness of the layer
+  std::vector<ExtrusionPath> paths;
+};
+
+}  // namespace nps

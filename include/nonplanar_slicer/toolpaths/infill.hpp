@@ -1,0 +1,25 @@
+// Infill patterns: rectilinear (zig-zag), grid and concentric, at any density.
+#pragma once
+
+#include "nonplanar_slicer/config/print_config.hpp"
+#include "nonplanar_slicer/geometry/polygon.hpp"
+
+namespace nps {
+
+struct FillOptions {
+  InfillPattern pattern = InfillPattern::Rectilinear;
+  double density = 1.0;     // 0..1 of a solid fill
+  double angle_deg = 45.0;  // line direction (rectilinear and grid)
+  coord_t spacing = 450;    // line centre distance at 100 %
+};
+
+struct FillPaths {
+  Polylines lines;  // open paths
+  Polygons loops;   // closed paths (concentric)
+};
+
+// Fills 'area' with 'options.pattern'. Lines are spaced spacing / density apart; rectilinear
+// lines next to each other are joined into zig-zags where the link stays inside 'area'.
+FillPaths fill_area(const ExPolygons& area, const FillOptions& options);
+
+}  // namespace nps

@@ -1,0 +1,58 @@
+// Turns a layer's perimeters and classified surfaces into ordered 3D toolpaths.
+#pragma once
+
+#include <vector>
+
+#include "nonplanar_slicer/config/print_config.hpp"
+#include "nonplanar_slicer/slicing/classify_surfaces.hpp"
+#include "nonplanar_slicer/slicing/layers.hpp"
+#include "nonplanar_slicer/toolpaths/extrusion_path.hpp"
+#include "nonplanar_slicer/toolpaths/infill.hpp"
+#include "nonplanar_slicer/toolpaths/path_ordering.hpp"
+#include "nonplanar_slicer/toolpaths/perimeters.hpp"
+
+namespace nps {
+
+struct ToolpathOptions {
+  double extrusion_width_mm = 0.45;
+  double first_layer_extrusion_width_mm = 0.45;
+  int perimeters = 2;
+  bool external_perimeters_first = false;
+  bool gap_fill = true;
+  double infill_overlap_mm = 0.0;
+  InfillPattern infill_pattern = InfillPattern::Rectilinear;
+  double infill_density = 0.2;  // 0..1
+  double infill_angle_deg = 45.0;
+  double resolution_mm = 0.0125;
+  SeamOptions seam;
+};
+
+// The toolpath options of 'config'; 'seam_reference' is the fixed point aligned seams aim at.
+ToolpathOptions toolpath_options(const PrintConfig& config, const Point& seam_reference);
+
+// Line width of 'layer' (the first layer has its own).
+double layer_extrusion_width_mm(const ToolpathOptions& options, const Layer& layer);
+
+// One island's paths before ordering: its loops, gap fill and fills, in role groups.
+struct IslandPaths {
+  // Loops grouped by depth, the groups in print order (inner to outer, or outer first).
+  std::vector<std::vector<PlanarPath>> perimeters;
+  std::vector<PlanarPath> fills;       // gap fill and infill, ordered later by proximity
+  Point anchor;                        // a point of the island, for ordering islands
+};
+
+// Builds the unordered paths of every island of a layer. Solid surfaces get 100 % rectilinear
+// fill, the direction turning 90 degrees each layer; sparse ones the chosen pattern.
+std::vector<IslandPaths> build_island_paths(const Layer& layer,
+                                            const std::vector<IslandPerimeters>& islands,
+                                            const LayerSurfaces& surfaces,
+                                            const ToolpathOptions& options);
+
+// Orders a layer's paths (skirt and brim first, then island by island, nearest first), opens
+// loops at their seams, simplifies (Douglas-Peucker) and lifts them to the layer's height.
+// 'position' is where the head is; it ends where the layer ends.
+LayerToolpaths order_layer(const Layer& layer, std::vector<PlanarPath> skirt_and_brim,
+                           std::vector<IslandPaths> islands, const ToolpathOptions& options,
+                           Point& position);
+
+}  // namespace nps

@@ -1,0 +1,26 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>nonplanar_slicer</name>
+  <version>0.1.0</version>
+  <description>
+    FDM slicer whose top shells follow the part's surface (nonplanar layers), after
+    Ahlers 2018, "3D Printing of Nonplanar Layers for Smooth Surface Generation".
+  </description>
+  <maintainer email="dev@nonplanar-slicer.invalid">nonplanar_slicer developers</maintainer>
+  <license>AGPL-3.0-or-later</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+
+  <build_depend>message_generation</build_depend>
+  <exec_depend>message_runtime</exec_depend>
+  <depend>std_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>shape_msgs</depend>
+
+  <depend>eigen</depend>
+  <depend>libpolyclipping-dev</depend>
+  <depend>tbb</depend>
+  <depend>assimp</depend>
+  <depend>yaml-cpp</depend>
+  <test_depend>gtest</test_depend>
+</package>

@@ -1,0 +1,74 @@
+// Top/bottom detection by differences with neighbouring layers, and shell propagation.
+#include "nonplanar_slicer/slicing/classify_surfaces.hpp"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+
+#include "nonplanar_slicer/geometry/polygon_ops.hpp"
+
+namespace nps {
+namespace {
+
+// Top areas smaller than this are treated as slivers of a wall, not as a skin.
+constexpr double kMinSkinAreaMm2 = 0.05;
+
+ExPolygons drop_slivers(ExPolygons areas) {
+  areas.erase(std::remove_if(areas.begin(), areas.end(),
+                             [](const ExPolygon& e) { return area_mm2(e) < kMinSkinAreaMm2; }),
+              areas.end());
+  return areas;
+}
+
+}  // namespace
+
+std::vector<LayerSurfaces> classify_surfaces(const std::vector<ExPolygons>& slices,
+                                             const std::vector<ExPolygons>& fill_areas,
+                                             const ClassifyOptions& options) {
+  const std::size_t n = slices.size();
+  std::vector<ExPolygons> top(n), bottom(n);
+  tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
+    const ExPolygons above = i + 1 < n ? slices[i + 1] : ExPolygons{};
+    const ExPolygons below = i > 0 ? slices[i - 1] : ExPolygons{};
+    if (options.top_solid_layers > 0) {
+      top[i] = drop_slivers(intersection_ex(diff_ex(slices[i], above), fill_areas[i]));
+    }
+    if (options.bottom_solid_layers > 0) {
+      bottom[i] = drop_slivers(intersection_ex(diff_ex(slices[i], below), fill_areas[i]));
+    }
+  });
+
+  std::vector<LayerSurfaces> surfaces(n);
+  tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
+    LayerSurfaces& s = surfaces[i];
+    // A layer is a top only where it is not also a bottom on the first layer (bottoms win: a
+    // single-layer part prints its bottom on the bed).
+    s.bottom = bottom[i];
+    s.top = diff_ex(top[i], s.bottom);
+    ExPolygons shells;
+    const int up = options.top_solid_layers, down = options.bottom_solid_layers;
+    for (int k = 1; k < up && i + static_cast<std::size_t>(k) < n; ++k) {
+      const ExPolygons& t = top[i + static_cast<std::size_t>(k)];
+      shells.insert(shells.end(), t.begin(), t.end());
+    }
+    for (int k = 1; k < down && static_cast<std::size_t>(k) <= i; ++k) {
+      const ExPolygons& b = bottom[i - static_cast<std::size_t>(k)];
+      shells.insert(shells.end(), b.begin(), b.end());
+    }
+    const ExPolygons skins = union_ex(s.top, s.bottom);
+    if (!shells.empty()) {
+      s.internal_solid = diff_ex(intersection_ex(union_ex(shells), fill_areas[i]), skins);
+    }
+    ExPolygons sparse = diff_ex(fill_areas[i], union_ex(skins, s.internal_solid));
+    for (ExPolygon& e : sparse) {
+      if (area_mm2(e) < options.min_sparse_area_mm2) {
+        s.internal_solid.push_back(std::move(e));
+      } else if (options.sparse_infill) {
+        s.internal.push_back(std::move(e));
+      }
+    }
+  });
+  return surfaces;
+}
+
+}  // namespace nps

@@ -1,0 +1,149 @@
+// Infill generation: parallel lines clipped to the area, zig-zag links, concentric offsets.
+#include "nonplanar_slicer/toolpaths/infill.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "nonplanar_slicer/geometry/polygon_ops.hpp"
+
+namespace nps {
+namespace {
+
+struct Rotation {
+  double c, s;
+  explicit Rotation(double angle_rad) : c(std::cos(angle_rad)), s(std::sin(angle_rad)) {}
+  Point apply(double x, double y) const {
+    return Point(static_cast<coord_t>(std::llround(c * x - s * y)),
+                 static_cast<coord_t>(std::llround(s * x + c * y)));
+  }
+  // The inverse rotation, into the frame where the lines are vertical.
+  Vec2 unapply(const Point& p) const {
+    const double x = static_cast<double>(p.X), y = static_cast<double>(p.Y);
+    return Vec2(c * x + s * y, -s * x + c * y);
+  }
+};
+
+// Lines parallel to 'angle_deg' across the area, 'spacing' apart; each comes out of the clip
+// as one or more pieces. Lines sit on a global grid so neighbouring layers and islands align.
+Polylines parallel_lines(const ExPolygons& area, double angle_deg, coord_t spacing) {
+  // Lines along direction angle_deg: in the rotated frame (rotated by angle - 90) they run
+  // along the y axis at x = k * spacing.
+  const Rotation rotation((angle_deg - 90.0) * M_PI / 180.0);
+  double min_x = INFINITY, max_x = -INFINITY, min_y = INFINITY, max_y = -INFINITY;
+  for (const ExPolygon& e : area) {
+    for (const Point& p : e.contour) {
+      const Vec2 q = rotation.unapply(p);
+      min_x = std::min(min_x, q.x());
+      max_x = std::max(max_x, q.x());
+      min_y = std::min(min_y, q.y());
+      max_y = std::max(max_y, q.y());
+    }
+  }
+  Polylines lines;
+  if (!(min_x <= max_x) || spacing <= 0) return lines;
+  const double step = static_cast<double>(spacing);
+  // Offset the grid by half a spacing so a line never runs exactly along an axis-aligned wall.
+  const long first = static_cast<long>(std::ceil((min_x - step / 2) / step));
+  const long last = static_cast<long>(std::floor((max_x - step / 2) / step));
+  for (long k = first; k <= last; ++k) {
+    const double x = step / 2 + static_cast<double>(k) * step;
+    lines.push_back({rotation.apply(x, min_y - step), rotation.apply(x, max_y + step)});
+  }
+  Polylines clipped = intersection_pl(lines, area);
+  // Clipper gives pieces in no set order or direction: sort them along the grid and point
+  // them all the same way, so zig-zag linking sees neighbours next to each other.
+  std::vector<std::pair<Vec2, Polyline>> keyed;
+  keyed.reserve(clipped.size());
+  for (Polyline& piece : clipped) {
+    if (piece.size() < 2) continue;
+    Vec2 a = rotation.unapply(piece.front()), b = rotation.unapply(piece.back());
+    if (a.y() > b.y()) {
+      std::reverse(piece.begin(), piece.end());
+      std::swap(a, b);
+    }
+    keyed.emplace_back(Vec2(std::round(a.x() / step), a.y()), std::move(piece));
+  }
+  std::sort(keyed.begin(), keyed.end(), [](const auto& l, const auto& r) {
+    return l.first.x() < r.first.x() || (l.first.x() == r.first.x() && l.first.y() < r.first.y());
+  });
+  Polylines out;
+  out.reserve(keyed.size());
+  for (auto& k : keyed) out.push_back(std::move(k.second));
+  return out;
+}
+
+// True when the straight link from 'a' to 'b' runs inside 'area' along its whole length.
+bool link_inside(const Point& a, const Point& b, const ExPolygons& area) {
+  const Polylines inside = intersection_pl({{a, b}}, area);
+  const double full = std::hypot(static_cast<double>(a.X - b.X), static_cast<double>(a.Y - b.Y));
+  double kept = 0.0;
+  for (const Polyline& piece : inside) kept += length_mm(piece, false) * kUnitsPerMm;
+  return kept >= full - 2.0;
+}
+
+// Joins neighbouring lines into zig-zags: each next line runs the other way, and the short link
+// between the end of one and the start of the next is printed when it stays in the area.
+Polylines zig_zag(Polylines lines, const ExPolygons& area, coord_t spacing) {
+  Polylines out;
+  std::vector<bool> used(lines.size(), false);
+  const double max_link = 1.5 * static_cast<double>(spacing);
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (used[i]) continue;
+    used[i] = true;
+    Polyline chain = lines[i];
+    bool forward = true;
+    for (std::size_t j = i + 1; j < lines.size(); ++j) {
+      if (used[j]) continue;
+      Polyline next = lines[j];
+      if (forward) std::reverse(next.begin(), next.end());
+      const Point& from = chain.back();
+      const Point& to = next.front();
+      const double d = std::hypot(static_cast<double>(from.X - to.X),
+                                  static_cast<double>(from.Y - to.Y));
+      if (d > max_link) continue;
+      if (!link_inside(from, to, area)) continue;
+      used[j] = true;
+      chain.insert(chain.end(), next.begin(), next.end());
+      forward = !forward;
+    }
+    out.push_back(std::move(chain));
+  }
+  return out;
+}
+
+}  // namespace
+
+FillPaths fill_area(const ExPolygons& area, const FillOptions& options) {
+  FillPaths result;
+  if (area.empty() || options.density <= 0.0) return result;
+  const double density = std::min(options.density, 1.0);
+  const auto spacing = static_cast<coord_t>(std::llround(static_cast<double>(options.spacing) / density));
+  switch (options.pattern) {
+    case InfillPattern::Rectilinear:
+      result.lines = zig_zag(parallel_lines(area, options.angle_deg, spacing), area, spacing);
+      break;
+    case InfillPattern::Grid: {
+      // Two crossing directions each layer: each carries half the material.
+      const coord_t grid_spacing = 2 * spacing;
+      for (double angle : {options.angle_deg, options.angle_deg + 90.0}) {
+        Polylines lines = parallel_lines(area, angle, grid_spacing);
+        result.lines.insert(result.lines.end(), lines.begin(), lines.end());
+      }
+      break;
+    }
+    case InfillPattern::Concentric: {
+      ExPolygons ring = offset_ex(area, -options.spacing / 2);
+      while (!ring.empty()) {
+        for (const ExPolygon& e : ring) {
+          result.loops.push_back(e.contour);
+          result.loops.insert(result.loops.end(), e.holes.begin(), e.holes.end());
+        }
+        ring = offset_ex(ring, -spacing);
+      }
+      break;
+    }
+  }
+  return result;
+}
+
+}  // namespace nps

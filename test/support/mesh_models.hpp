@@ -1,0 +1,43 @@
+// Meshes the tests build themselves: the thesis models, cubes, cylinders, ramps.
+#pragma once
+
+#include "nonplanar_slicer/geometry/triangle_mesh.hpp"
+
+namespace nps::models {
+
+// All meshes are closed, outward oriented, in millimetres, standing on z = 0 with their
+// bounding box starting at x = y = 0 (callers place them).
+
+// Axis-aligned box of 'size'.
+TriangleMesh make_box(const Vec3& size);
+
+// Cylinder of 'outer_radius' with a coaxial hole of 'inner_radius' (0: no hole).
+TriangleMesh make_cylinder(double outer_radius, double inner_radius, double height, int segments);
+
+// A hemisphere of 'radius' cut in half by a vertical plane through its centre (flat bottom,
+// flat back); 'target_facets' near 3,800 for the thesis model, 1,000,000 for the big one.
+TriangleMesh make_quarter_sphere(double radius, int target_facets);
+
+// A 'size' x 'size' box whose top is tilted by 'tilt_deg' about the Y axis; lowest top edge
+// at 'low_height'.
+TriangleMesh make_tilted_box(double size, double low_height, double tilt_deg);
+
+// The top 'size' x 'size' part of a sphere of 'sphere_radius' as a solid block: the cap's
+// lowest point sits 'base_height' above the bed. 'grid' cells per side.
+TriangleMesh make_sphere_cap_block(double sphere_radius, double size, double base_height, int grid);
+
+// z = base_height + amplitude * sin(x * k) * cos(y * k) over 'size' x 'size' (one full wave per
+// 'wavelength'), shifted so its minimum is >= base_height - amplitude. 'grid' cells per side.
+TriangleMesh make_sincos_waves(double size, double amplitude, double base_height, double wavelength, int grid);
+
+// A wedge: 'length' long in x, 'width' in y, rising at 'angle_deg' from 'base_height' at x = 0.
+TriangleMesh make_ramp(double angle_deg, double length, double width, double base_height);
+
+// The facets of 'mesh' as a file would hold them (with its normals), for tests that damage a
+// model before building it again.
+FacetSoup to_facet_soup(const TriangleMesh& mesh);
+
+// Analytic values the tests compare against.
+double quarter_sphere_section_area(double radius, double z);  // area of the slice at z
+
+}  // namespace nps::models
