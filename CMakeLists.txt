@@ -56,6 +56,7 @@ target_link_libraries(nps_core INTERFACE nps_pipeline)
 
 add_executable(nps_slice tools/nps_slice.cpp)
 target_link_libraries(nps_slice PRIVATE nps_core)
+target_compile_definitions(nps_slice PRIVATE NPS_SHARE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 set_target_properties(nps_slice PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # Meshes the tests (and the model tool) build themselves.

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "nonplanar_slicer/geometry/polygon_ops.hpp"
 
@@ -116,10 +117,24 @@ ExPolygons slice_at(const TriangleMesh& mesh, const std::vector<std::uint32_t>& 
   starting_at.reserve(segments.size() * 2);
   for (std::size_t i = 0; i < segments.size(); ++i) starting_at.emplace(segments[i].from_edge, i);
 
+  // Chains that start at an edge no segment ends at come first, so an open chain (a hole in
+  // the mesh) is walked whole from its true beginning; what is left are closed loops.
+  std::unordered_set<EdgeKey> ends_somewhere;
+  ends_somewhere.reserve(segments.size() * 2);
+  for (const Segment& s : segments) ends_somewhere.insert(s.to_edge);
+  std::vector<std::size_t> starts;
+  starts.reserve(segments.size());
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    if (!ends_somewhere.count(segments[i].from_edge)) starts.push_back(i);
+  }
+  const std::size_t open_starts = starts.size();
+  for (std::size_t i = 0; i < segments.size(); ++i) starts.push_back(i);
+
   std::vector<bool> used(segments.size(), false);
   Polygons loops;
   std::vector<Polyline> open;
-  for (std::size_t start = 0; start < segments.size(); ++start) {
+  for (std::size_t k = 0; k < starts.size(); ++k) {
+    const std::size_t start = starts[k];
     if (used[start]) continue;
     Polyline chain;
     std::size_t current = start;
@@ -129,7 +144,7 @@ ExPolygons slice_at(const TriangleMesh& mesh, const std::vector<std::uint32_t>& 
       chain.push_back(segments[current].from);
       const auto next = starting_at.find(segments[current].to_edge);
       if (next == starting_at.end()) break;
-      if (next->second == start) {
+      if (next->second == start && k >= open_starts) {
         closed = true;
         break;
       }

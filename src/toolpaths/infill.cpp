@@ -132,7 +132,9 @@ FillPaths fill_area(const ExPolygons& area, const FillOptions& options) {
       break;
     }
     case InfillPattern::Concentric: {
-      ExPolygons ring = offset_ex(area, -options.spacing / 2);
+      // Rings half a (density) spacing in from the edge, then a spacing apart: the band each
+      // ring stands for is then one spacing wide, so the density holds up to the edge.
+      ExPolygons ring = offset_ex(area, -spacing / 2);
       while (!ring.empty()) {
         for (const ExPolygon& e : ring) {
           result.loops.push_back(e.contour);

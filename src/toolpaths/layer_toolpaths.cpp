@@ -2,6 +2,7 @@
 #include "nonplanar_slicer/toolpaths/layer_toolpaths.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "nonplanar_slicer/geometry/polygon_ops.hpp"
@@ -31,6 +32,21 @@ double layer_extrusion_width_mm(const ToolpathOptions& options, const Layer& lay
   return layer.index == 0 ? options.first_layer_extrusion_width_mm : options.extrusion_width_mm;
 }
 
+double line_spacing_mm(double width_mm, double height_mm) {
+  // Slic3r's flow model: (width - height) * height + pi * (height / 2)^2 = spacing * height.
+  return width_mm - height_mm * (1.0 - M_PI / 4.0);
+}
+
+PerimeterOptions perimeter_options(const ToolpathOptions& options, const Layer& layer) {
+  PerimeterOptions p;
+  p.perimeters = options.perimeters;
+  const double width_mm = layer_extrusion_width_mm(options, layer);
+  p.width = scaled(width_mm);
+  p.spacing = scaled(line_spacing_mm(width_mm, layer.height_mm()));
+  p.gap_fill = options.gap_fill;
+  return p;
+}
+
 namespace {
 
 void add_fill(const ExPolygons& area, ExtrusionRole role, const FillOptions& fill,
@@ -53,7 +69,7 @@ std::vector<IslandPaths> build_island_paths(const Layer& layer,
                                             const LayerSurfaces& surfaces,
                                             const ToolpathOptions& options) {
   const double width_mm = layer_extrusion_width_mm(options, layer);
-  const coord_t spacing = scaled(width_mm);
+  const coord_t spacing = scaled(line_spacing_mm(width_mm, layer.height_mm()));
   FillOptions solid;
   solid.pattern = InfillPattern::Rectilinear;
   solid.density = 1.0;

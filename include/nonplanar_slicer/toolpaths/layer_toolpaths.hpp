@@ -33,6 +33,13 @@ ToolpathOptions toolpath_options(const PrintConfig& config, const Point& seam_re
 // Line width of 'layer' (the first layer has its own).
 double layer_extrusion_width_mm(const ToolpathOptions& options, const Layer& layer);
 
+// Centre distance of neighbouring lines that touch without overlap under the flow model of the
+// G-code (a rectangle with round sides: cross-section = spacing * height).
+double line_spacing_mm(double width_mm, double height_mm);
+
+// The perimeter options of 'layer'.
+PerimeterOptions perimeter_options(const ToolpathOptions& options, const Layer& layer);
+
 // One island's paths before ordering: its loops, gap fill and fills, in role groups.
 struct IslandPaths {
   // Loops grouped by depth, the groups in print order (inner to outer, or outer first).

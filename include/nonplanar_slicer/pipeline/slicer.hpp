@@ -1,0 +1,68 @@
+// The slicing pipeline: the one place that knows the order of the stages.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "nonplanar_slicer/common/progress.hpp"
+#include "nonplanar_slicer/config/print_config.hpp"
+#include "nonplanar_slicer/gcode/gcode_generator.hpp"
+#include "nonplanar_slicer/geometry/polygon.hpp"
+#include "nonplanar_slicer/geometry/triangle_mesh.hpp"
+#include "nonplanar_slicer/slicing/layers.hpp"
+#include "nonplanar_slicer/slicing/slice_mesh.hpp"
+#include "nonplanar_slicer/toolpaths/extrusion_path.hpp"
+
+namespace nps {
+
+// The stages in order, as a table of contents of the pipeline.
+enum class SliceStep {
+  Place,        // scale, rotate, set the part on the bed; check it fits
+  Slice,        // cut the mesh into ExPolygons per layer
+  Perimeters,   // walls and gap fill per island
+  Classify,     // top / bottom / internal solid / sparse
+  Fill,         // infill and skins per surface type
+  Order,        // print order, seams, simplification
+  Gcode,        // moves, retractions, estimates
+};
+
+struct SliceResult {
+  MeshReport mesh_report;
+  SliceReport slice_report;
+  BoundingBox3 part_bounds;  // after placement
+  std::vector<Layer> layers;
+  std::vector<ExPolygons> slices;  // per layer, for tests and markers
+  std::vector<LayerToolpaths> toolpaths;
+  GcodeStats gcode;
+  double slicing_time_s = 0.0;
+  std::vector<std::string> notes;  // what the user should know (repairs, ...)
+};
+
+class Slicer {
+ public:
+  // Validates 'config' (InputError when it is impossible).
+  explicit Slicer(PrintConfig config);
+
+  // Places 'mesh' and plans its toolpaths (all stages but G-code).
+  SliceResult plan(TriangleMesh mesh, const ProgressCallback& progress = {}) const;
+
+  // Writes the G-code of 'result' to 'gcode_path' (through a temporary file, renamed at the
+  // end, so no half-written file is left behind) and fills result.gcode.
+  void write_gcode(SliceResult& result, const std::string& gcode_path,
+                   const ProgressCallback& progress = {}) const;
+
+  // Writes the G-code of 'result' to 'out' and fills result.gcode.
+  void write_gcode(SliceResult& result, std::ostream& out, const ProgressCallback& progress = {}) const;
+
+  const PrintConfig& config() const { return config_; }
+
+ private:
+  PrintConfig config_;
+};
+
+// Reads 'mesh_path', slices it with 'config' and writes 'gcode_path': what the CLI and the
+// ROS node do. InputError for bad input; nothing is written then.
+SliceResult slice_file(const std::string& mesh_path, const PrintConfig& config,
+                       const std::string& gcode_path, const ProgressCallback& progress = {});
+
+}  // namespace nps

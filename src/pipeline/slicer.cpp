@@ -1,0 +1,188 @@
+// The slicing pipeline: placement, slicing, perimeters, classification, fill, order, G-code.
+#include "nonplanar_slicer/pipeline/slicer.hpp"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "nonplanar_slicer/common/error.hpp"
+#include "nonplanar_slicer/geometry/polygon_ops.hpp"
+#include "nonplanar_slicer/io/mesh_reader.hpp"
+#include "nonplanar_slicer/slicing/classify_surfaces.hpp"
+#include "nonplanar_slicer/toolpaths/layer_toolpaths.hpp"
+#include "nonplanar_slicer/toolpaths/skirt_brim.hpp"
+
+namespace nps {
+namespace {
+
+Placement placement_of(const PrintConfig& config) {
+  Placement p;
+  p.scale = config.scale;
+  p.rotation_deg = Vec3(config.rotation_deg[0], config.rotation_deg[1], config.rotation_deg[2]);
+  p.translation_mm = Vec3(config.translation_mm[0], config.translation_mm[1], config.translation_mm[2]);
+  p.center_on_bed = config.center_on_bed;
+  return p;
+}
+
+void check_fits_bed(const BoundingBox3& b, const PrintConfig& config) {
+  const double tolerance = 1e-6;
+  char message[512];
+  if (b.min.x() < -tolerance || b.min.y() < -tolerance || b.max.x() > config.bed_size_mm[0] + tolerance ||
+      b.max.y() > config.bed_size_mm[1] + tolerance) {
+    std::snprintf(message, sizeof message,
+                  "the placed part spans x %.2f..%.2f mm, y %.2f..%.2f mm, outside the bed "
+                  "(bed_size_mm = %.0f x %.0f); scale it down or move it",
+                  b.min.x(), b.max.x(), b.min.y(), b.max.y(), config.bed_size_mm[0], config.bed_size_mm[1]);
+    throw InputError(message);
+  }
+  if (b.max.z() > config.max_print_height_mm + tolerance) {
+    std::snprintf(message, sizeof message,
+                  "the part is %.2f mm tall, above max_print_height_mm = %.1f", b.max.z(),
+                  config.max_print_height_mm);
+    throw InputError(message);
+  }
+}
+
+std::vector<PlanarPath> first_layer_adhesion(const PrintConfig& config, const ExPolygons& first_slice,
+                                             double width_mm) {
+  std::vector<PlanarPath> paths;
+  const coord_t width = scaled(width_mm);
+  const coord_t spacing = scaled(line_spacing_mm(width_mm, config.first_layer_height_mm));
+  const Polygons brim = make_brim(first_slice, scaled(config.brim_width_mm), width, spacing);
+  ExPolygons outline = first_slice;
+  if (!brim.empty()) outline = union_ex(outline, union_ex(brim));
+  for (const Polygon& loop : make_skirt(outline, config.skirts, scaled(config.skirt_distance_mm), spacing)) {
+    paths.push_back({ExtrusionRole::Skirt, loop, true, width_mm});
+  }
+  for (const Polygon& loop : brim) paths.push_back({ExtrusionRole::Brim, loop, true, width_mm});
+  return paths;
+}
+
+}  // namespace
+
+Slicer::Slicer(PrintConfig config) : config_(std::move(config)) { validate(config_); }
+
+SliceResult Slicer::plan(TriangleMesh mesh, const ProgressCallback& progress) const {
+  const auto started = std::chrono::steady_clock::now();
+  SliceResult result;
+  const PrintConfig& c = config_;
+
+  report_progress(progress, {"place", 0.05, -1});
+  place_mesh(mesh, placement_of(c), Vec2(c.bed_size_mm[0], c.bed_size_mm[1]));
+  result.part_bounds = mesh.bounds();
+  check_fits_bed(result.part_bounds, c);
+
+  report_progress(progress, {"slice", 0.1, -1});
+  result.layers = plan_layers(result.part_bounds.max.z(), c.first_layer_height_mm, c.layer_height_mm);
+  std::vector<double> planes;
+  for (const Layer& layer : result.layers) planes.push_back(layer.slice_z_mm);
+  result.slices = slice_mesh(mesh, planes, &result.slice_report, progress);
+  const std::size_t n = result.layers.size();
+
+  report_progress(progress, {"perimeters", 0.4, -1});
+  const Point seam_reference = scaled_point(result.part_bounds.max.x(), result.part_bounds.max.y() + 1000.0);
+  const ToolpathOptions options = toolpath_options(c, seam_reference);
+  std::vector<std::vector<IslandPerimeters>> perimeters(n);
+  std::vector<ExPolygons> fill_areas(n);
+  tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
+    perimeters[i] = generate_perimeters(result.slices[i], perimeter_options(options, result.layers[i]));
+    for (const IslandPerimeters& island : perimeters[i]) {
+      fill_areas[i].insert(fill_areas[i].end(), island.fill_area.begin(), island.fill_area.end());
+    }
+  });
+
+  report_progress(progress, {"classify", 0.55, -1});
+  ClassifyOptions classify;
+  classify.top_solid_layers = c.top_solid_layers;
+  classify.bottom_solid_layers = c.bottom_solid_layers;
+  classify.sparse_infill = c.infill_density_percent > 0.0;
+  const std::vector<LayerSurfaces> surfaces = classify_surfaces(result.slices, fill_areas, classify);
+
+  report_progress(progress, {"fill", 0.65, -1});
+  std::vector<std::vector<IslandPaths>> island_paths(n);
+  tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
+    island_paths[i] = build_island_paths(result.layers[i], perimeters[i], surfaces[i], options);
+  });
+
+  report_progress(progress, {"order", 0.8, -1});
+  Point position(0, 0);
+  result.toolpaths.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::vector<PlanarPath> adhesion;
+    if (static_cast<int>(i) < c.skirt_height_layers || (i == 0 && c.brim_width_mm > 0.0)) {
+      adhesion = first_layer_adhesion(c, result.slices[0], layer_extrusion_width_mm(options, result.layers[i]));
+      if (i > 0) {  // the brim is a first-layer thing; the skirt may go higher
+        adhesion.erase(std::remove_if(adhesion.begin(), adhesion.end(),
+                                      [](const PlanarPath& p) { return p.role == ExtrusionRole::Brim; }),
+                       adhesion.end());
+      }
+    }
+    result.toolpaths.push_back(order_layer(result.layers[i], std::move(adhesion),
+                                           std::move(island_paths[i]), options, position));
+  }
+
+  if (result.slice_report.open_chains_closed > 0) {
+    result.notes.push_back("closed " + std::to_string(result.slice_report.open_chains_closed) +
+                           " open contour(s) left by holes in the mesh");
+  }
+  if (result.slice_report.open_chains_dropped > 0) {
+    result.notes.push_back("dropped " + std::to_string(result.slice_report.open_chains_dropped) +
+                           " contour piece(s) that could not be closed (mesh has holes)");
+  }
+  result.slicing_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return result;
+}
+
+void Slicer::write_gcode(SliceResult& result, std::ostream& out, const ProgressCallback& progress) const {
+  report_progress(progress, {"gcode", 0.9, -1});
+  result.gcode = generate_gcode(result.toolpaths, config_, out, progress);
+}
+
+void Slicer::write_gcode(SliceResult& result, const std::string& gcode_path,
+                         const ProgressCallback& progress) const {
+  const auto started = std::chrono::steady_clock::now();
+  const std::string partial = gcode_path + ".part";
+  {
+    std::ofstream out(partial, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError(gcode_path + ": cannot write the G-code file there (check the folder exists and is writable)");
+    try {
+      write_gcode(result, out, progress);
+      out.close();
+      if (!out) throw InputError(gcode_path + ": writing the G-code failed (disk full?)");
+    } catch (...) {
+      out.close();
+      std::remove(partial.c_str());
+      throw;
+    }
+  }
+  if (std::rename(partial.c_str(), gcode_path.c_str()) != 0) {
+    std::remove(partial.c_str());
+    throw InputError(gcode_path + ": cannot move the finished G-code into place");
+  }
+  result.slicing_time_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+}
+
+SliceResult slice_file(const std::string& mesh_path, const PrintConfig& config,
+                       const std::string& gcode_path, const ProgressCallback& progress) {
+  const auto started = std::chrono::steady_clock::now();
+  Slicer slicer(config);
+  report_progress(progress, {"read", 0.0, -1});
+  MeshLimits limits;
+  limits.max_facets = config.max_facets;
+  limits.max_file_size_mb = config.max_file_size_mb;
+  MeshReport mesh_report;
+  TriangleMesh mesh = load_mesh(mesh_path, &mesh_report, limits);
+  SliceResult result = slicer.plan(std::move(mesh), progress);
+  result.mesh_report = mesh_report;
+  for (const std::string& repair : mesh_report.repairs) result.notes.insert(result.notes.begin(), "mesh: " + repair);
+  slicer.write_gcode(result, gcode_path, progress);
+  result.slicing_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  report_progress(progress, {"done", 1.0, -1});
+  return result;
+}
+
+}  // namespace nps

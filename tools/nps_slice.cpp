@@ -1,0 +1,139 @@
+// nps_slice: the command-line slicer (mesh in, G-code out, summary on the terminal); no ROS.
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "nonplanar_slicer/common/error.hpp"
+#include "nonplanar_slicer/config/print_config.hpp"
+#include "nonplanar_slicer/pipeline/slicer.hpp"
+
+namespace {
+
+const char* kUsage =
+    "usage: nps_slice MODEL -o OUT.gcode [--profile NAME|FILE] [--set key=value ...] [--quiet]\n"
+    "       nps_slice --list-options\n"
+    "\n"
+    "Slices MODEL (STL, OBJ, PLY, 3MF) to Marlin G-code.\n"
+    "  -o, --output FILE     where the G-code goes (written only when slicing succeeds)\n"
+    "  -p, --profile NAME    a printer profile under config/printers/ (default generic_marlin)\n"
+    "                        or a path to a YAML profile\n"
+    "  -s, --set KEY=VALUE   override one option (repeatable), e.g. --set layer_height_mm=0.3\n"
+    "  -q, --quiet           no progress display\n"
+    "      --list-options    every option with its type and allowed range\n";
+
+std::string share_dir() {
+  if (const char* dir = std::getenv("NPS_SHARE_DIR")) return dir;
+  return NPS_SHARE_DIR;
+}
+
+std::string format_duration(double seconds) {
+  const long s = std::lround(seconds);
+  char text[64];
+  if (s >= 3600) std::snprintf(text, sizeof text, "%ldh %02ldm %02lds", s / 3600, s / 60 % 60, s % 60);
+  else std::snprintf(text, sizeof text, "%ldm %02lds", s / 60, s % 60);
+  return text;
+}
+
+struct Arguments {
+  std::string model, output, profile = "generic_marlin";
+  std::vector<std::pair<std::string, std::string>> sets;
+  bool quiet = false;
+};
+
+// Returns false (after printing why) when the command line is unusable.
+bool parse_arguments(int argc, char** argv, Arguments& args) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&](const char* name) -> const char* {
+      if (i + 1 >= argc) throw std::invalid_argument(std::string(name) + " needs a value");
+      return argv[++i];
+    };
+    if (a == "-o" || a == "--output") args.output = value("--output");
+    else if (a == "-p" || a == "--profile") args.profile = value("--profile");
+    else if (a == "-s" || a == "--set") {
+      const std::string kv = value("--set");
+      const auto eq = kv.find('=');
+      if (eq == std::string::npos || eq == 0) throw std::invalid_argument("--set wants KEY=VALUE, got '" + kv + "'");
+      args.sets.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+    } else if (a == "-q" || a == "--quiet") args.quiet = true;
+    else if (!a.empty() && a[0] == '-') throw std::invalid_argument("unknown option '" + a + "'");
+    else if (args.model.empty()) args.model = a;
+    else throw std::invalid_argument("more than one model given ('" + args.model + "', '" + a + "')");
+  }
+  if (args.model.empty()) throw std::invalid_argument("no model given");
+  if (args.output.empty()) throw std::invalid_argument("no output given (-o OUT.gcode)");
+  return true;
+}
+
+void print_summary(const nps::SliceResult& r, const std::string& output) {
+  const nps::MeshReport& m = r.mesh_report;
+  std::printf("mesh:           %zu facets, %zu vertices, %s, %s\n", m.input_facets, m.vertices,
+              m.watertight() ? "watertight" : "NOT watertight",
+              m.consistently_oriented() ? "consistently oriented" : "inconsistent orientation");
+  if (!m.watertight()) {
+    std::printf("                %zu open edges, %zu non-manifold edges\n", m.open_edges, m.non_manifold_edges);
+  }
+  for (const std::string& note : r.notes) std::printf("note:           %s\n", note.c_str());
+  const nps::Vec3 size = r.part_bounds.size();
+  std::printf("part:           %.2f x %.2f x %.2f mm\n", size.x(), size.y(), size.z());
+  std::printf("layers:         %zu\n", r.layers.size());
+  std::printf("estimated time: %s (%.0f s)\n", format_duration(r.gcode.estimated_time_s).c_str(), r.gcode.estimated_time_s);
+  std::printf("filament:       %.3f m (%.2f cm3)\n", r.gcode.filament_mm / 1000.0, r.gcode.filament_volume_mm3 / 1000.0);
+  std::printf("slicing time:   %.3f s\n", r.slicing_time_s);
+  std::printf("G-code:         %s (%zu lines)\n", output.c_str(), r.gcode.line_count);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "-h") || !std::strcmp(argv[i], "--help")) {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+    if (!std::strcmp(argv[i], "--list-options")) {
+      for (const nps::OptionInfo& o : nps::list_options()) {
+        std::printf("%-36s %-9s %s\n", o.key.c_str(), o.type.c_str(), o.range.c_str());
+      }
+      return 0;
+    }
+  }
+  Arguments args;
+  try {
+    parse_arguments(argc, argv, args);
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "nps_slice: %s\n\n%s", e.what(), kUsage);
+    return 2;
+  }
+  try {
+    nps::PrintConfig config =
+        nps::load_profile(nps::resolve_profile_path(args.profile, share_dir() + "/config/printers"));
+    for (const auto& [key, value] : args.sets) nps::set_option(config, key, value);
+    const bool show_progress = !args.quiet && isatty(STDERR_FILENO);
+    nps::ProgressCallback progress;
+    if (show_progress) {
+      progress = [](const nps::Progress& p) {
+        const int width = 30, filled = static_cast<int>(p.fraction * width + 0.5);
+        std::fprintf(stderr, "\r[%-*.*s] %3.0f%% %-12s", width, filled, "##############################",
+                     100.0 * p.fraction, p.stage.c_str());
+        std::fflush(stderr);
+        return true;
+      };
+    }
+    const nps::SliceResult result = nps::slice_file(args.model, config, args.output, progress);
+    if (show_progress) std::fputs("\r\033[K", stderr);
+    print_summary(result, args.output);
+    return 0;
+  } catch (const nps::InputError& e) {
+    std::fprintf(stderr, "\nnps_slice: error: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "\nnps_slice: internal error: %s\n", e.what());
+    return 3;
+  }
+}
