@@ -1,6 +1,8 @@
 // The indexed triangle mesh every stage works on, with its edge and neighbour topology.
 #pragma once
 
+// Geometry gives cross(); without it a cross() call compiles but fails to link.
+#include <Eigen/Geometry>
 #include <array>
 #include <cstddef>
 #include <string>

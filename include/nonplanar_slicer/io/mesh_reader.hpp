@@ -1,6 +1,7 @@
 // Reads mesh files: STL (binary and ASCII) with our own fast reader, OBJ, PLY and 3MF via assimp.
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 #include "nonplanar_slicer/geometry/triangle_mesh.hpp"
@@ -20,6 +21,10 @@ FacetSoup read_mesh_file(const std::string& path, const MeshLimits& limits = {})
 
 // STL from memory (binary or ASCII, detected); 'source' names the data in errors.
 FacetSoup read_stl(const std::string& data, const std::string& source, const MeshLimits& limits = {});
+
+// read_stl on 'size' bytes at 'bytes' (a mapped file, say) without copying them.
+FacetSoup read_stl_bytes(const char* bytes, std::size_t size, const std::string& source,
+                         const MeshLimits& limits = {});
 
 // read_mesh_file + build_mesh.
 TriangleMesh load_mesh(const std::string& path, MeshReport* report, const MeshLimits& limits = {});

@@ -1,0 +1,44 @@
+// Writes the thesis test models as binary STL files: nps_make_models OUT_DIR.
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <string>
+
+#include "nonplanar_slicer/io/mesh_reader.hpp"
+#include "support/mesh_models.hpp"
+
+namespace {
+
+void write_model(const std::filesystem::path& folder, const std::string& name, const nps::TriangleMesh& mesh) {
+  const std::string path = (folder / name).string();
+  nps::write_stl(mesh, path);
+  std::printf("%s: %zu facets\n", path.c_str(), mesh.facet_count());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: %s OUT_DIR\nwrites the thesis test models there as binary STL\n", argv[0]);
+    return 2;
+  }
+  try {
+    const std::filesystem::path folder(argv[1]);
+    std::filesystem::create_directories(folder);
+    using namespace nps::models;
+    write_model(folder, "quarter_sphere.stl", make_quarter_sphere(40.0, 3800));
+    write_model(folder, "quarter_sphere_1m.stl", make_quarter_sphere(40.0, 1000000));
+    write_model(folder, "tilted_box_5deg.stl", make_tilted_box(40.0, 10.0, 5.0));
+    write_model(folder, "sphere_cap_block.stl", make_sphere_cap_block(220.0, 50.0, 5.0, 50));
+    write_model(folder, "sincos_waves.stl", make_sincos_waves(40.0, 4.0, 10.0, 40.0, 80));
+    for (int angle : {5, 10, 15, 20, 25, 30, 40}) {
+      char name[32];
+      std::snprintf(name, sizeof name, "ramp_%02d.stl", angle);
+      write_model(folder, name, make_ramp(angle, 40.0, 20.0, 2.0));
+    }
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "nps_make_models: %s\n", error.what());
+    return 1;
+  }
+  return 0;
+}
