@@ -118,15 +118,19 @@ FillPaths fill_area(const ExPolygons& area, const FillOptions& options) {
   if (area.empty() || options.density <= 0.0) return result;
   const double density = std::min(options.density, 1.0);
   const auto spacing = static_cast<coord_t>(std::llround(static_cast<double>(options.spacing) / density));
+  // Lines end half a line short of the area's edge, so their rounded ends and the links along
+  // the edge fill it without spilling over: the extruded volume matches the area.
+  const ExPolygons inner = offset_ex(area, -options.spacing / 2);
   switch (options.pattern) {
     case InfillPattern::Rectilinear:
-      result.lines = zig_zag(parallel_lines(area, options.angle_deg, spacing), area, spacing);
+      // Links run along the edge of 'inner', inside 'area'.
+      result.lines = zig_zag(parallel_lines(inner, options.angle_deg, spacing), area, spacing);
       break;
     case InfillPattern::Grid: {
       // Two crossing directions each layer: each carries half the material.
       const coord_t grid_spacing = 2 * spacing;
       for (double angle : {options.angle_deg, options.angle_deg + 90.0}) {
-        Polylines lines = parallel_lines(area, angle, grid_spacing);
+        Polylines lines = parallel_lines(inner, angle, grid_spacing);
         result.lines.insert(result.lines.end(), lines.begin(), lines.end());
       }
       break;

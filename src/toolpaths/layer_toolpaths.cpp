@@ -52,12 +52,7 @@ namespace {
 void add_fill(const ExPolygons& area, ExtrusionRole role, const FillOptions& fill,
               double width_mm, std::vector<PlanarPath>& out) {
   if (area.empty()) return;
-  // Lines end half a line short of the area's edge, so their rounded ends and the links along
-  // the edge fill it without spilling over: the extruded volume matches the area.
-  const ExPolygons inner = fill.pattern == InfillPattern::Concentric
-                               ? area
-                               : offset_ex(area, -fill.spacing / 2);
-  FillPaths paths = fill_area(inner, fill);
+  FillPaths paths = fill_area(area, fill);
   for (Polyline& line : paths.lines) out.push_back({role, std::move(line), false, width_mm});
   for (Polygon& loop : paths.loops) out.push_back({role, std::move(loop), true, width_mm});
 }

@@ -18,8 +18,9 @@ struct FillPaths {
   Polygons loops;   // closed paths (concentric)
 };
 
-// Fills 'area' with 'options.pattern'. Lines are spaced spacing / density apart; rectilinear
-// lines next to each other are joined into zig-zags where the link stays inside 'area'.
+// Fills 'area' with 'options.pattern'. Lines are spaced spacing / density apart and end half a
+// spacing inside the edge; rectilinear lines next to each other are joined into zig-zags where
+// the link stays inside 'area'.
 FillPaths fill_area(const ExPolygons& area, const FillOptions& options);
 
 }  // namespace nps
