@@ -247,6 +247,15 @@ Polygon simplify_polygon(const Polygon& polygon, coord_t tolerance) {
   return out;
 }
 
+ExPolygons simplify_ex(const ExPolygons& expolygons, coord_t tolerance) {
+  Polygons loops;
+  for (const Polygon& loop : to_polygons(expolygons)) {
+    Polygon simple = simplify_polygon(loop, tolerance);
+    if (simple.size() >= 3) loops.push_back(std::move(simple));
+  }
+  return union_ex(loops);
+}
+
 double length_mm(const Polyline& polyline, bool closed) {
   double length = 0.0;
   const std::size_t n = polyline.size();

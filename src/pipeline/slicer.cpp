@@ -82,6 +82,11 @@ SliceResult Slicer::plan(TriangleMesh mesh, const ProgressCallback& progress) co
   for (const Layer& layer : result.layers) planes.push_back(layer.slice_z_mm);
   result.slices = slice_mesh(mesh, planes, &result.slice_report, progress);
   const std::size_t n = result.layers.size();
+  // Fine meshes give contours with a point every few micrometres; everything after slicing
+  // runs on polygons, so drop the points within the resolution first (as Slic3r does).
+  tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
+    result.slices[i] = simplify_ex(result.slices[i], scaled(c.resolution_mm));
+  });
 
   report_progress(progress, {"perimeters", 0.4, -1});
   const Point seam_reference = scaled_point(result.part_bounds.max.x(), result.part_bounds.max.y() + 1000.0);

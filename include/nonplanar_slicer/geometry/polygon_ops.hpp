@@ -47,6 +47,10 @@ Polyline simplify_polyline(const Polyline& polyline, coord_t tolerance);
 // The same for a closed loop (keeps at least 3 points).
 Polygon simplify_polygon(const Polygon& polygon, coord_t tolerance);
 
+// Simplifies every loop of 'expolygons' (Douglas-Peucker); loops that collapse are dropped and
+// the result is cleaned by a union, so simplification cannot leave self-intersections.
+ExPolygons simplify_ex(const ExPolygons& expolygons, coord_t tolerance);
+
 double length_mm(const Polyline& polyline, bool closed);
 
 }  // namespace nps
