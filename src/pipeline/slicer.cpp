@@ -144,7 +144,14 @@ SliceResult Slicer::plan(TriangleMesh mesh, const ProgressCallback& progress) co
 
 void Slicer::write_gcode(SliceResult& result, std::ostream& out, const ProgressCallback& progress) const {
   report_progress(progress, {"gcode", 0.9, -1});
-  result.gcode = generate_gcode(result.toolpaths, config_, out, progress);
+  // The generator counts 0..1 over its layers; that is the last tenth of the whole job.
+  ProgressCallback scaled_progress;
+  if (progress) {
+    scaled_progress = [&progress](const Progress& p) {
+      return progress({p.stage, 0.9 + 0.1 * p.fraction, p.layer});
+    };
+  }
+  result.gcode = generate_gcode(result.toolpaths, config_, out, scaled_progress);
 }
 
 void Slicer::write_gcode(SliceResult& result, const std::string& gcode_path,
