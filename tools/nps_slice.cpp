@@ -79,6 +79,19 @@ void print_summary(const nps::SliceResult& r, const std::string& output) {
     std::printf("                %zu open edges, %zu non-manifold edges\n", m.open_edges, m.non_manifold_edges);
   }
   for (const std::string& note : r.notes) std::printf("note:           %s\n", note.c_str());
+  // Specks (below the minimum area) are counted, not listed: a wavy part has hundreds.
+  int specks = 0;
+  for (const nps::NonplanarSurface& s : r.surfaces) {
+    if (s.verdict == nps::SurfaceVerdict::Rejected && s.reason.rfind("too small", 0) == 0) {
+      ++specks;
+      continue;
+    }
+    std::printf("nonplanar %3d:  %8.1f mm2, z %.2f..%.2f mm, max slope %4.1f deg: %s", s.id, s.area_mm2, s.z_min_mm,
+                s.z_max_mm, s.max_slope_deg, nps::verdict_name(s.verdict));
+    if (s.verdict == nps::SurfaceVerdict::Clipped) std::printf(" (%.1f mm2 kept)", s.kept_area_mm2);
+    std::printf("%s%s\n", s.reason.empty() ? "" : ": ", s.reason.c_str());
+  }
+  if (specks > 0) std::printf("nonplanar:      %d more candidate(s) rejected as too small (nonplanar_min_area_mm2)\n", specks);
   const nps::Vec3 size = r.part_bounds.size();
   std::printf("part:           %.2f x %.2f x %.2f mm\n", size.x(), size.y(), size.z());
   std::printf("layers:         %zu\n", r.layers.size());

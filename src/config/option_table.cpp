@@ -92,6 +92,12 @@ std::vector<OptionSpec> build_option_table() {
       NPS_OPTION(rotation_deg, -360.0, 360.0),
       NPS_OPTION(translation_mm, -10000.0, 10000.0),
       NPS_TEXT_OPTION(center_on_bed),
+      NPS_TEXT_OPTION(nonplanar_layers),
+      NPS_OPTION(nonplanar_max_angle_deg, 0.5, 60.0),
+      NPS_OPTION(nonplanar_max_height_mm, 0.1, 100.0),
+      NPS_OPTION(nonplanar_min_area_mm2, 0.0, 1e6),
+      NPS_OPTION(printhead_cone_angle_deg, 1.0, 89.0),
+      NPS_OPTION(printhead_cone_height_mm, 0.5, 500.0),
       // Resource limits
       NPS_OPTION(max_facets, 1, 2000000000),
       NPS_OPTION(max_file_size_mb, 1, 1000000),

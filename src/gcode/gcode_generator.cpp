@@ -9,6 +9,7 @@
 #include "nonplanar_slicer/config/option_table.hpp"
 #include "nonplanar_slicer/gcode/gcode_reader.hpp"
 #include "nonplanar_slicer/gcode/gcode_writer.hpp"
+#include "nonplanar_slicer/gcode/printed_height_map.hpp"
 #include "nonplanar_slicer/gcode/print_time_estimator.hpp"
 
 namespace nps {
@@ -16,6 +17,13 @@ namespace nps {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+// Cells of the printed height map: finer than a line width so neighbouring lines of a slope
+// keep their own heights.
+constexpr double kHeightMapCellMm = 0.25;
+constexpr double kHeightMapMarginMm = 2.0;
+// How far a lifted travel stays above the highest material it crosses when that material is
+// higher than both of its ends (so the nozzle does not graze the top of a tall part).
+constexpr double kTravelClearanceMm = 0.2;
 
 double role_speed_mm_s(const PrintConfig& config, ExtrusionRole role) {
   switch (role) {
@@ -51,9 +59,11 @@ bool has_command(const std::string& gcode, std::initializer_list<const char*> co
 // Writes one print: owns the writer and the state that spans layers (type, width, height).
 class GcodeGeneration {
  public:
-  GcodeGeneration(const PrintConfig& config, std::ostream& out)
+  GcodeGeneration(const PrintConfig& config, std::ostream& out, PrintedHeightMap height_map)
       : config_(config),
         writer_(out, config.use_relative_e_distances),
+        printed_(std::move(height_map)),
+        nozzle_radius_mm_(0.5 * std::max(config.nozzle_diameter_mm, config.extrusion_width_mm)),
         filament_area_mm2_(kPi * 0.25 * config.filament_diameter_mm * config.filament_diameter_mm),
         z_speed_mm_s_(std::min(config.travel_speed_mm_s, config.machine_max_feedrate_z_mm_s)) {}
 
@@ -157,30 +167,66 @@ class GcodeGeneration {
     const double lift = writer_.retracted() ? config_.retract_lift_mm : 0.0;
     const double z = writer_.position_known() ? std::max(position.z(), layer.z_mm + lift)
                                               : layer.z_mm + lift;
-    writer_.move_z(z, z_speed_mm_s_);
+    move_z(z);
+  }
+
+  // The fastest speed up to 'speed_mm_s' at which the move 'from'..'to' keeps the Z axis within
+  // machine_max_feedrate_z_mm_s. A limited speed is rounded down to the whole mm/min the writer
+  // writes, so the F in the file obeys the limit and the time estimate (which clamps per axis
+  // again) times exactly that F.
+  double z_limited_speed_mm_s(const Vec3& from, const Vec3& to, double speed_mm_s) const {
+    const double dz = std::abs(to.z() - from.z());
+    const double max_z = config_.machine_max_feedrate_z_mm_s;
+    if (dz == 0.0 || max_z <= 0.0) return speed_mm_s;
+    const double limit_mm_min = max_z * (to - from).norm() / dz * 60.0;
+    if (std::round(speed_mm_s * 60.0) <= limit_mm_min) return speed_mm_s;
+    return std::max(1.0, std::floor(limit_mm_min)) / 60.0;
+  }
+
+  void move_to(const Vec3& target, double filament_mm, double speed_mm_s) {
+    const Vec3 rounded_target = GcodeWriter::rounded(target);
+    writer_.move_to(rounded_target, filament_mm,
+                    z_limited_speed_mm_s(writer_.position(), rounded_target, speed_mm_s));
+  }
+
+  void move_z(double z_mm) {
+    Vec3 target = writer_.position();
+    target.z() = z_mm;
+    writer_.move_z(z_mm, z_limited_speed_mm_s(writer_.position(), GcodeWriter::rounded(target),
+                                              z_speed_mm_s_));
   }
 
   bool is_long_travel(const Vec3& from, const Vec3& to) const {
     return (GcodeWriter::rounded(to) - from).norm() > config_.retract_before_travel_mm;
   }
 
-  // Short travels go straight (also in Z: neighbouring points of one surface); long ones
-  // retract, rise above everything printed in this layer, cross, and come down.
+  // Travel rule (see generate_gcode): a short travel whose straight line (Z interpolated) is
+  // nowhere below the printed height map goes straight, also in Z (neighbouring points of one
+  // surface). Any other travel retracts, rises vertically to the cruise height, crosses
+  // horizontally, comes down vertically onto the target and unretracts. The cruise height is
+  // the highest of the current Z, the target Z and the layer Z; when the material within a
+  // nozzle radius of the way is higher than all of them, it is that material plus
+  // kTravelClearanceMm instead; retract_lift_mm comes on top while retracted.
   void travel_to(const Vec3& point, double layer_z) {
     const Vec3 target = GcodeWriter::rounded(point);
     const Vec3 position = writer_.position();
     const bool known = writer_.position_known();
-    if (known && !is_long_travel(position, target)) {
-      writer_.move_to(target, 0.0, config_.travel_speed_mm_s);
+    if (known && !is_long_travel(position, target) &&
+        printed_.move_stays_above(position, target, nozzle_radius_mm_)) {
+      move_to(target, 0.0, config_.travel_speed_mm_s);
       return;
     }
     if (known) writer_.retract(config_.retract_length_mm, config_.retract_speed_mm_s);
     const double lift = writer_.retracted() ? config_.retract_lift_mm : 0.0;
-    const double above_layer = std::max(target.z(), layer_z) + lift;
-    const double safe_z = known ? std::max(position.z(), above_layer) : above_layer;
-    if (!known || safe_z > position.z()) writer_.move_z(safe_z, z_speed_mm_s_);
-    writer_.move_to(Vec3(target.x(), target.y(), safe_z), 0.0, config_.travel_speed_mm_s);
-    writer_.move_z(target.z(), z_speed_mm_s_);
+    double cruise = std::max(target.z(), layer_z);
+    if (known) {
+      const double highest = printed_.max_height_near(position, target, nozzle_radius_mm_);
+      if (highest > std::max(cruise, position.z())) cruise = highest + kTravelClearanceMm;
+    }
+    const double safe_z = known ? std::max(position.z(), cruise + lift) : cruise + lift;
+    if (!known || safe_z > position.z()) move_z(safe_z);
+    move_to(Vec3(target.x(), target.y(), safe_z), 0.0, config_.travel_speed_mm_s);
+    move_z(target.z());
     writer_.unretract(config_.retract_speed_mm_s);
   }
 
@@ -208,10 +254,14 @@ class GcodeGeneration {
     const double speed =
         first_layer ? config_.first_layer_speed_mm_s : role_speed_mm_s(config_, path.role);
     for (std::size_t i = 1; i < path.points.size(); ++i) {
+      const Vec3 from = writer_.position();
       const Vec3 target = GcodeWriter::rounded(path.points[i]);
-      const double length = (target - writer_.position()).norm();
-      if (length == 0.0) continue;
-      writer_.move_to(target, length * filament_per_mm, speed);
+      if (target == from) continue;
+      // Volume follows the horizontal length: a shell shifted up a slope still fills
+      // width x height per millimetre of XY (see generate_gcode).
+      const double length_xy = (target - from).head<2>().norm();
+      move_to(target, length_xy * filament_per_mm, speed);
+      printed_.add_extrusion(from, target, 0.5 * path.width_mm);
     }
   }
 
@@ -228,6 +278,8 @@ class GcodeGeneration {
 
   const PrintConfig& config_;
   GcodeWriter writer_;
+  PrintedHeightMap printed_;  // the highest Z extruded so far, for safe travels
+  const double nozzle_radius_mm_;
   const double filament_area_mm2_;
   const double z_speed_mm_s_;
   std::vector<GcodeMove> start_moves_;
@@ -246,7 +298,9 @@ double extrusion_cross_section_mm2(double width_mm, double height_mm) {
 
 GcodeStats generate_gcode(const std::vector<LayerToolpaths>& layers, const PrintConfig& config,
                           std::ostream& out, const ProgressCallback& progress) {
-  GcodeGeneration generation(config, out);
+  GcodeGeneration generation(
+      config, out,
+      PrintedHeightMap::covering(layers, kHeightMapCellMm, kHeightMapMarginMm));
   generation.write_start();
   const int layer_count = static_cast<int>(layers.size());
   for (int i = 0; i < layer_count; ++i) {

@@ -7,11 +7,16 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <map>
+#include <memory>
 #include <sstream>
 
 #include "nonplanar_slicer/common/error.hpp"
 #include "nonplanar_slicer/geometry/polygon_ops.hpp"
 #include "nonplanar_slicer/io/mesh_reader.hpp"
+#include "nonplanar_slicer/nonplanar/layer_collision_check.hpp"
+#include "nonplanar_slicer/nonplanar/make_room.hpp"
+#include "nonplanar_slicer/nonplanar/shell_toolpaths.hpp"
 #include "nonplanar_slicer/slicing/classify_surfaces.hpp"
 #include "nonplanar_slicer/toolpaths/layer_toolpaths.hpp"
 #include "nonplanar_slicer/toolpaths/skirt_brim.hpp"
@@ -62,6 +67,39 @@ std::vector<PlanarPath> first_layer_adhesion(const PrintConfig& config, const Ex
   return paths;
 }
 
+// Finds, checks and makes room for the nonplanar surfaces; notes say why when none is printed.
+RoomPlan plan_nonplanar(const PrintConfig& c, const TriangleMesh& mesh, SliceResult& result) {
+  if (!c.nonplanar_layers) return {};
+  if (c.top_solid_layers == 0) {
+    result.notes.push_back("nonplanar: top_solid_layers = 0 leaves no top shell to print nonplanar; sliced planar");
+    return {};
+  }
+  SurfaceFindOptions find;
+  find.max_angle_deg = c.nonplanar_max_angle_deg;
+  find.max_height_mm = c.nonplanar_max_height_mm;
+  find.min_area_mm2 = c.nonplanar_min_area_mm2;
+  result.surfaces = find_candidate_surfaces(mesh, find);
+  ConeCheckOptions cone;
+  cone.cone_angle_deg = c.printhead_cone_angle_deg;
+  cone.cone_height_mm = c.printhead_cone_height_mm;
+  cone.min_area_mm2 = c.nonplanar_min_area_mm2;
+  cone.resolution_mm = c.resolution_mm;
+  int printed = 0;
+  for (NonplanarSurface& s : result.surfaces) {
+    if (s.verdict != SurfaceVerdict::Rejected) check_layer_collisions(s, result.layers, result.slices, cone);
+    if (s.verdict != SurfaceVerdict::Rejected) ++printed;
+  }
+  if (result.surfaces.empty()) {
+    char text[160];
+    std::snprintf(text, sizeof text, "nonplanar: no upward facet within nonplanar_max_angle_deg = %.1f; sliced planar",
+                  c.nonplanar_max_angle_deg);
+    result.notes.push_back(text);
+  } else if (printed == 0) {
+    result.notes.push_back("nonplanar: every candidate surface was rejected (see the report); sliced planar");
+  }
+  return make_room(mesh, result.layers, result.slices, result.surfaces, c.top_solid_layers, c.layer_height_mm);
+}
+
 }  // namespace
 
 Slicer::Slicer(PrintConfig config) : config_(std::move(config)) { validate(config_); }
@@ -88,6 +126,9 @@ SliceResult Slicer::plan(TriangleMesh mesh, const ProgressCallback& progress) co
     result.slices[i] = simplify_ex(result.slices[i], scaled(c.resolution_mm));
   });
 
+  report_progress(progress, {"nonplanar", 0.3, -1});
+  const RoomPlan room = plan_nonplanar(c, mesh, result);
+
   report_progress(progress, {"perimeters", 0.4, -1});
   const Point seam_reference = scaled_point(result.part_bounds.max.x(), result.part_bounds.max.y() + 1000.0);
   const ToolpathOptions options = toolpath_options(c, seam_reference);
@@ -105,7 +146,7 @@ SliceResult Slicer::plan(TriangleMesh mesh, const ProgressCallback& progress) co
   classify.top_solid_layers = c.top_solid_layers;
   classify.bottom_solid_layers = c.bottom_solid_layers;
   classify.sparse_infill = c.infill_density_percent > 0.0;
-  const std::vector<LayerSurfaces> surfaces = classify_surfaces(result.slices, fill_areas, classify);
+  const std::vector<LayerSurfaces> surfaces = classify_surfaces(result.slices, fill_areas, classify, room.covered);
 
   report_progress(progress, {"fill", 0.65, -1});
   std::vector<std::vector<IslandPaths>> island_paths(n);
@@ -114,6 +155,15 @@ SliceResult Slicer::plan(TriangleMesh mesh, const ProgressCallback& progress) co
   });
 
   report_progress(progress, {"order", 0.8, -1});
+  std::map<int, std::unique_ptr<SurfaceHeightField>> height_fields;
+  for (const NonplanarSurface& s : result.surfaces) {
+    if (s.verdict != SurfaceVerdict::Rejected) height_fields[s.id] = std::make_unique<SurfaceHeightField>(mesh, s.facets);
+  }
+  std::vector<std::vector<const NonplanarShell*>> shells_by_layer(n);
+  for (const NonplanarShell& shell : room.shells) shells_by_layer[static_cast<std::size_t>(shell.layer_index)].push_back(&shell);
+  for (auto& shells : shells_by_layer) {
+    std::stable_sort(shells.begin(), shells.end(), [](const NonplanarShell* a, const NonplanarShell* b) { return a->shell > b->shell; });
+  }
   Point position(0, 0);
   result.toolpaths.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -128,7 +178,15 @@ SliceResult Slicer::plan(TriangleMesh mesh, const ProgressCallback& progress) co
     }
     result.toolpaths.push_back(order_layer(result.layers[i], std::move(adhesion),
                                            std::move(island_paths[i]), options, position));
+    // The nonplanar shells homed here, deepest first, after the planar paths of the layer.
+    for (const NonplanarShell* shell : shells_by_layer[i]) {
+      std::vector<ExtrusionPath> paths =
+          plan_shell_toolpaths(*shell, *height_fields.at(shell->surface_id), options, position);
+      auto& layer_paths = result.toolpaths.back().paths;
+      layer_paths.insert(layer_paths.end(), std::make_move_iterator(paths.begin()), std::make_move_iterator(paths.end()));
+    }
   }
+  for (NonplanarSurface& s : result.surfaces) s.facets = {};
 
   if (result.slice_report.open_chains_closed > 0) {
     result.notes.push_back("closed " + std::to_string(result.slice_report.open_chains_closed) +

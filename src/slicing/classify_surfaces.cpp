@@ -24,7 +24,8 @@ ExPolygons drop_slivers(ExPolygons areas) {
 
 std::vector<LayerSurfaces> classify_surfaces(const std::vector<ExPolygons>& slices,
                                              const std::vector<ExPolygons>& fill_areas,
-                                             const ClassifyOptions& options) {
+                                             const ClassifyOptions& options,
+                                             const std::vector<ExPolygons>& covered) {
   const std::size_t n = slices.size();
   std::vector<ExPolygons> top(n), bottom(n);
   tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
@@ -32,6 +33,7 @@ std::vector<LayerSurfaces> classify_surfaces(const std::vector<ExPolygons>& slic
     const ExPolygons below = i > 0 ? slices[i - 1] : ExPolygons{};
     if (options.top_solid_layers > 0) {
       top[i] = drop_slivers(intersection_ex(diff_ex(slices[i], above), fill_areas[i]));
+      if (i < covered.size() && !covered[i].empty()) top[i] = drop_slivers(diff_ex(top[i], covered[i]));
     }
     if (options.bottom_solid_layers > 0) {
       bottom[i] = drop_slivers(intersection_ex(diff_ex(slices[i], below), fill_areas[i]));

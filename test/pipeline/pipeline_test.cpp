@@ -17,6 +17,7 @@ namespace {
 PrintConfig test_config() {
   PrintConfig c;  // generic Marlin defaults: 0.2 mm layers, 0.3 first, 2 perimeters, 20 %
   c.skirts = 1;
+  c.nonplanar_layers = false;  // these are the planar pipeline's properties
   return c;
 }
 

@@ -93,6 +93,17 @@ struct PrintConfig {
   double machine_max_jerk_z_mm_s = 0.4;
   double machine_max_jerk_e_mm_s = 5.0;
 
+  // Nonplanar top layers (Ahlers 2018); names as in the original Slic3r fork where it had them
+  bool nonplanar_layers = true;
+  double nonplanar_max_angle_deg = 20.0;   // steepest facet a surface may hold
+  double nonplanar_max_height_mm = 10.0;   // largest z-extent of one surface
+  double nonplanar_min_area_mm2 = 20.0;    // smaller surfaces stay planar
+  // The printhead as a cone around the nozzle: material above this angle from the tip, up to
+  // this height, would hit the head. Ultimaker 2 whole head: 8 deg up to 50 mm; nozzle only:
+  // 45 deg up to 7.5 mm.
+  double printhead_cone_angle_deg = 8.0;
+  double printhead_cone_height_mm = 50.0;
+
   // Placement of the part
   double scale = 1.0;
   std::array<double, 3> rotation_deg = {0.0, 0.0, 0.0};  // about X, then Y, then Z

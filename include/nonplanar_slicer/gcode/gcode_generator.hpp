@@ -36,9 +36,22 @@ std::string fill_gcode_template(const std::string& text, const PrintConfig& conf
 
 // Writes the G-code that prints 'layers' (in order; paths in print order) with 'config' to
 // 'out', reporting stage "gcode" with the fraction of layers written. The first element of
-// 'layers' is the first layer (first-layer speed and temperatures). E per millimetre of a
-// segment's 3D length = extrusion_cross_section_mm2(width, height) * flow_factor *
-// extrusion_multiplier / filament cross-section. The same input gives byte-identical output.
+// 'layers' is the first layer (first-layer speed and temperatures).
+// Extrusion: E of a segment = extrusion_cross_section_mm2(width, height) * flow_factor *
+// extrusion_multiplier * L_xy / filament cross-section, where L_xy is the segment's XY length.
+// A nonplanar shell is the planar one shifted vertically by its distance to the top, so the
+// material it lays over a horizontal distance L_xy is width * height * L_xy whatever the slope
+// (the 3D length would over-extrude by 1/cos(slope)); for planar segments L_xy is the length.
+// A segment with no XY length extrudes nothing.
+// Speed: every move's F is cut so |dz| / length * F <= machine_max_feedrate_z_mm_s (rounded
+// down to whole mm/min), and the time estimate uses that F.
+// Travel: a height map keeps the highest Z extruded over each cell. A travel shorter than
+// retract_before_travel_mm goes straight when its straight line, Z interpolated, is nowhere
+// below the material within a nozzle radius of it. Otherwise it retracts, rises vertically to
+// max(current Z, target Z, layer Z) (or to the highest material along the way plus 0.2 mm when
+// that is higher), adds retract_lift_mm, crosses horizontally, comes down vertically onto the
+// target and unretracts. Moving to a new layer never lowers Z.
+// The same input gives byte-identical output.
 // Throws InputError for bad templates, Cancelled when 'progress' asks to stop.
 GcodeStats generate_gcode(const std::vector<LayerToolpaths>& layers, const PrintConfig& config,
                           std::ostream& out, const ProgressCallback& progress = {});

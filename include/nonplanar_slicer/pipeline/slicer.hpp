@@ -9,6 +9,7 @@
 #include "nonplanar_slicer/gcode/gcode_generator.hpp"
 #include "nonplanar_slicer/geometry/polygon.hpp"
 #include "nonplanar_slicer/geometry/triangle_mesh.hpp"
+#include "nonplanar_slicer/nonplanar/nonplanar_surface.hpp"
 #include "nonplanar_slicer/slicing/layers.hpp"
 #include "nonplanar_slicer/slicing/slice_mesh.hpp"
 #include "nonplanar_slicer/toolpaths/extrusion_path.hpp"
@@ -19,10 +20,11 @@ namespace nps {
 enum class SliceStep {
   Place,        // scale, rotate, set the part on the bed; check it fits
   Slice,        // cut the mesh into ExPolygons per layer
+  Nonplanar,    // find surfaces, check the head against the part, make room in the stack
   Perimeters,   // walls and gap fill per island
   Classify,     // top / bottom / internal solid / sparse
   Fill,         // infill and skins per surface type
-  Order,        // print order, seams, simplification
+  Order,        // print order, seams, simplification; nonplanar shells projected
   Gcode,        // moves, retractions, estimates
 };
 
@@ -31,7 +33,8 @@ struct SliceResult {
   SliceReport slice_report;
   BoundingBox3 part_bounds;  // after placement
   std::vector<Layer> layers;
-  std::vector<ExPolygons> slices;  // per layer, for tests and markers
+  std::vector<ExPolygons> slices;  // per layer, planar part only, for tests and markers
+  std::vector<NonplanarSurface> surfaces;  // every candidate with its verdict (facets dropped)
   std::vector<LayerToolpaths> toolpaths;
   GcodeStats gcode;
   double slicing_time_s = 0.0;

@@ -34,8 +34,11 @@ struct ClassifyOptions {
 // contours, per layer): top where the layer above has no slice, bottom where the layer below
 // has none (the first layer is all bottom), internal solid where a top lies within
 // top_solid_layers above or a bottom within bottom_solid_layers below, the rest sparse.
+// Tops inside 'covered' (per layer, may be empty) lie under a nonplanar stack: they are no tops
+// and grow no shells.
 std::vector<LayerSurfaces> classify_surfaces(const std::vector<ExPolygons>& slices,
                                              const std::vector<ExPolygons>& fill_areas,
-                                             const ClassifyOptions& options);
+                                             const ClassifyOptions& options,
+                                             const std::vector<ExPolygons>& covered = {});
 
 }  // namespace nps

@@ -32,6 +32,8 @@ struct ExtrusionPath {
   bool closed = false;       // a loop: ordering may start it at any vertex (seam)
   // Multiplies the extruded volume (flow correction of later stages); 1 for planar paths.
   double flow_factor = 1.0;
+  // Follows the part's surface: Z changes along the path (a nonplanar shell).
+  bool nonplanar = false;
 };
 
 // Everything printed at one layer, in print order once ordered.
