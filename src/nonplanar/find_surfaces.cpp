@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <unordered_map>
 
 #include "nonplanar_slicer/geometry/polygon_ops.hpp"
 #include "nonplanar_slicer/nonplanar/nonplanar_surface.hpp"
@@ -48,28 +49,64 @@ std::vector<std::vector<int>> group_facets(const TriangleMesh& mesh, const std::
   return groups;
 }
 
-NonplanarSurface measure(const TriangleMesh& mesh, std::vector<int> facets, int id) {
+// The outline of a facet group's projection: its boundary edges (shared with no facet of the
+// group) chained into loops. Upward facets run counter-clockwise seen from above, so outer
+// loops come out counter-clockwise and holes clockwise; a union tidies loops that touch. This
+// is linear in the facet count, where a union of every triangle is quadratic in Clipper.
+ExPolygons project_group(const TriangleMesh& mesh, const std::vector<int>& facets,
+                         const std::vector<int>& group_of, int group) {
+  std::unordered_map<int, std::vector<int>> edges_from;  // vertex -> boundary edges' ends
+  for (int f : facets) {
+    const auto& corners = mesh.facets[static_cast<std::size_t>(f)];
+    for (int e = 0; e < 3; ++e) {
+      const int n = mesh.neighbours[static_cast<std::size_t>(f)][static_cast<std::size_t>(e)];
+      if (n >= 0 && group_of[static_cast<std::size_t>(n)] == group) continue;
+      edges_from[corners[static_cast<std::size_t>(e)]].push_back(corners[static_cast<std::size_t>((e + 1) % 3)]);
+    }
+  }
+  Polygons loops;
+  // Walk in vertex order so the result does not depend on hash order.
+  std::vector<int> starts;
+  starts.reserve(edges_from.size());
+  for (const auto& entry : edges_from) starts.push_back(entry.first);
+  std::sort(starts.begin(), starts.end());
+  for (int start : starts) {
+    while (!edges_from[start].empty()) {
+      Polygon loop;
+      int at = start;
+      while (true) {
+        std::vector<int>& out = edges_from[at];
+        if (out.empty()) break;
+        const int next = out.back();
+        out.pop_back();
+        const Vec3& v = mesh.vertices[static_cast<std::size_t>(at)];
+        loop.push_back(scaled_point(v.x(), v.y()));
+        at = next;
+        if (at == start) break;
+      }
+      if (loop.size() >= 3) loops.push_back(std::move(loop));
+    }
+  }
+  return union_ex(loops);
+}
+
+NonplanarSurface measure(const TriangleMesh& mesh, std::vector<int> facets, int id,
+                         const std::vector<int>& group_of) {
   NonplanarSurface s;
   s.id = id;
   s.z_min_mm = INFINITY;
   s.z_max_mm = -INFINITY;
-  Polygons triangles;
-  triangles.reserve(facets.size());
   double min_normal_z = 1.0;
   for (int f : facets) {
-    Polygon triangle;
     for (int c = 0; c < 3; ++c) {
-      const Vec3 v = mesh.corner(static_cast<std::size_t>(f), c);
-      s.z_min_mm = std::min(s.z_min_mm, v.z());
-      s.z_max_mm = std::max(s.z_max_mm, v.z());
-      triangle.push_back(scaled_point(v.x(), v.y()));
+      const double z = mesh.corner(static_cast<std::size_t>(f), c).z();
+      s.z_min_mm = std::min(s.z_min_mm, z);
+      s.z_max_mm = std::max(s.z_max_mm, z);
     }
-    if (ClipperLib::Area(triangle) < 0) std::reverse(triangle.begin(), triangle.end());
-    triangles.push_back(std::move(triangle));
     min_normal_z = std::min(min_normal_z, mesh.facet_normals[static_cast<std::size_t>(f)].z());
   }
   s.max_slope_deg = std::acos(std::clamp(min_normal_z, -1.0, 1.0)) * 180.0 / M_PI;
-  s.projection = union_ex(triangles);
+  s.projection = project_group(mesh, facets, group_of, id);
   s.area_mm2 = area_mm2(s.projection);
   s.kept_area_mm2 = s.area_mm2;
   s.facets = std::move(facets);
@@ -91,10 +128,16 @@ std::vector<NonplanarSurface> find_candidate_surfaces(const TriangleMesh& mesh,
   std::vector<bool> candidate(mesh.facets.size());
   for (std::size_t f = 0; f < mesh.facets.size(); ++f) candidate[f] = mesh.facet_normals[f].z() >= min_normal_z;
 
+  std::vector<std::vector<int>> groups = group_facets(mesh, candidate);
+  std::vector<int> group_of(mesh.facets.size(), -1);
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    for (int f : groups[g]) group_of[static_cast<std::size_t>(f)] = static_cast<int>(g);
+  }
   std::vector<NonplanarSurface> surfaces;
   int id = 0;
-  for (std::vector<int>& group : group_facets(mesh, candidate)) {
-    NonplanarSurface s = measure(mesh, std::move(group), id++);
+  for (std::vector<int>& group : groups) {
+    NonplanarSurface s = measure(mesh, std::move(group), id, group_of);
+    ++id;
     char text[160];
     const double height = s.z_max_mm - s.z_min_mm;
     if (height < options.min_height_mm) {
