@@ -145,7 +145,7 @@ TEST(GcodeGenerator, ExtrudedVolumeIsLengthTimesFlowCrossSection) {
   PrintConfig config = test_config();
   config.filament_diameter_mm = 2.85;
   const double filament_area = kPi * 0.25 * 2.85 * 2.85;
-  // A straight line, and a nonplanar one whose 3D length counts.
+  // A straight line, and a nonplanar one whose XY length counts (shells shift up a slope).
   LayerToolpaths layer;
   layer.z_mm = 2.0;
   layer.height_mm = 0.2;
@@ -157,7 +157,7 @@ TEST(GcodeGenerator, ExtrudedVolumeIsLengthTimesFlowCrossSection) {
   const double area = extrusion_cross_section_mm2(0.45, 0.2);
   EXPECT_NEAR(area, 0.25 * 0.2 + kPi * 0.01, 1e-12);
   const double planar_length = 50.0;
-  const double nonplanar_length = 2.0 * std::hypot(20.0, 0.5);
+  const double nonplanar_length = 40.0;
   double planar_volume = 0.0;
   double nonplanar_volume = 0.0;
   for (const GcodeMove& move : generated.parsed.moves) {
@@ -166,7 +166,7 @@ TEST(GcodeGenerator, ExtrudedVolumeIsLengthTimesFlowCrossSection) {
         move.filament_mm() * filament_area;
   }
   EXPECT_NEAR(planar_volume / (planar_length * area), 1.0, 0.005);
-  EXPECT_NEAR(nonplanar_volume / (nonplanar_length * area), 1.0, 0.005);
+  EXPECT_NEAR(nonplanar_volume / (nonplanar_length * area), 1.0, 0.0001);
 }
 
 TEST(GcodeGenerator, FlowFactorAndMultiplierScaleTheFilament) {
