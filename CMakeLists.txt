@@ -79,7 +79,7 @@ if(CATKIN_ENABLE_TESTING OR NOT DEFINED CATKIN_ENABLE_TESTING)
     file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/${folder}/*.cpp)
     if(TEST_SOURCES)
       add_executable(test_${folder} ${TEST_SOURCES})
-      target_link_libraries(test_${folder} PRIVATE nps_${folder} nps_test_support GTest::gtest_main)
+      target_link_libraries(test_${folder} PRIVATE nps_${folder} nps_core nps_test_support GTest::gtest_main)
       target_compile_definitions(test_${folder} PRIVATE
         NPS_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}" NPS_CLI="$<TARGET_FILE:nps_slice>")
       if(folder STREQUAL "pipeline")

@@ -107,6 +107,7 @@ NonplanarSurface measure(const TriangleMesh& mesh, std::vector<int> facets, int 
   }
   s.max_slope_deg = std::acos(std::clamp(min_normal_z, -1.0, 1.0)) * 180.0 / M_PI;
   s.projection = project_group(mesh, facets, group_of, id);
+  s.found_projection = s.projection;
   s.area_mm2 = area_mm2(s.projection);
   s.kept_area_mm2 = s.area_mm2;
   s.facets = std::move(facets);

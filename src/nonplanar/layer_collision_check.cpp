@@ -11,7 +11,10 @@ namespace nps {
 namespace {
 
 // Overlaps smaller than this are rounding between neighbouring polygons, not material.
-constexpr double kMinHitAreaMm2 = 1e-3;
+constexpr double kMinHitAreaMm2 = 1e-2;
+// The slices and the projection come from different cuts of the same mesh and differ along the
+// surface's border by rounding; material this close to the border belongs to the surface.
+constexpr double kBorderToleranceMm = 0.1;
 
 struct SurfacePart {
   // The lowest the surface gets in this part: the slice plane of the layer it is the top of.
@@ -29,16 +32,22 @@ ExPolygons drop_specks(ExPolygons areas) {
 
 }  // namespace
 
-void check_layer_collisions(NonplanarSurface& s, const std::vector<Layer>& layers,
-                            const std::vector<ExPolygons>& slices, const ConeCheckOptions& options) {
+namespace {
+
+// One walk up the layers with 'own' as the surface: returns what has to be cut away from it and
+// sets 'collision_layer' to the first layer that collided (-1: none).
+ExPolygons walk_layers(const ExPolygons& own, const NonplanarSurface& s, const std::vector<Layer>& layers,
+                       const std::vector<ExPolygons>& slices, const ConeCheckOptions& options,
+                       int& collision_layer) {
   const double inverse_tan = 1.0 / std::tan(options.cone_angle_deg * M_PI / 180.0);
   // The head's reach at 'dz' above a printed point; beyond the cone's height it is not modelled.
   auto reach = [&](double dz) { return dz <= options.cone_height_mm ? dz * inverse_tan : -1.0; };
-  const ExPolygons own = s.projection;
   std::vector<SurfacePart> parts;
   ExPolygons removed;
   const coord_t tolerance = scaled(options.resolution_mm);
-
+  collision_layer = -1;
+  const ExPolygons own_with_border = offset_ex(own, scaled(kBorderToleranceMm));
+  const coord_t half_border = scaled(kBorderToleranceMm / 2);
   for (std::size_t i = 0; i < layers.size(); ++i) {
     const Layer& layer = layers[i];
     if (layer.top_z_mm <= s.z_min_mm) continue;
@@ -52,9 +61,11 @@ void check_layer_collisions(NonplanarSurface& s, const std::vector<Layer>& layer
       collider.insert(collider.end(), cone.begin(), cone.end());
     }
     if (!collider.empty()) {
-      const ExPolygons hits = drop_specks(intersection_ex(slices[i], diff_ex(union_ex(collider), own)));
+      // An opening drops slivers along the border thinner than the tolerance.
+      const ExPolygons touched = intersection_ex(slices[i], diff_ex(union_ex(collider), own_with_border));
+      const ExPolygons hits = drop_specks(opening_ex(touched, half_border, half_border));
       if (!hits.empty()) {
-        if (s.collision_layer < 0) s.collision_layer = static_cast<int>(i);
+        if (collision_layer < 0) collision_layer = static_cast<int>(i);
         // Cut away every point of the surface whose cone reaches the material hit.
         for (SurfacePart& part : parts) {
           const double r = reach(layer.top_z_mm - part.z_mm);
@@ -74,9 +85,26 @@ void check_layer_collisions(NonplanarSurface& s, const std::vector<Layer>& layer
     if (!removed.empty()) part = diff_ex(part, removed);
     parts.push_back({layer.slice_z_mm, simplify_ex(part, tolerance)});
   }
+  return removed;
+}
 
+// A clipped-away part prints planar up to the surface: it is material the rest of the surface
+// must clear too, so the walk repeats on what is kept until nothing more is cut.
+constexpr int kMaxClipPasses = 4;
+
+}  // namespace
+
+void check_layer_collisions(NonplanarSurface& s, const std::vector<Layer>& layers,
+                            const std::vector<ExPolygons>& slices, const ConeCheckOptions& options) {
+  for (int pass = 0; pass < kMaxClipPasses && !s.projection.empty(); ++pass) {
+    int collision_layer = -1;
+    const ExPolygons removed = walk_layers(s.projection, s, layers, slices, options, collision_layer);
+    if (collision_layer < 0) break;
+    if (s.collision_layer < 0) s.collision_layer = collision_layer;
+    s.projection = drop_specks(diff_ex(s.projection, union_ex(removed)));
+    if (pass + 1 == kMaxClipPasses) s.projection.clear();  // still colliding: give up on it
+  }
   if (s.collision_layer < 0) return;
-  s.projection = drop_specks(diff_ex(own, union_ex(removed)));
   s.kept_area_mm2 = area_mm2(s.projection);
   char text[200];
   if (s.kept_area_mm2 >= options.min_area_mm2) {

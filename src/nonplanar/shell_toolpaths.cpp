@@ -35,6 +35,7 @@ std::vector<ExtrusionPath> plan_shell_toolpaths(const NonplanarShell& shell,
     path.points = surface.project_path(xy, shell.depth_mm);
     path.height_mm = shell.height_mm;
     path.nonplanar = true;
+    path.surface_depth_mm = shell.depth_mm;
     projected.push_back(std::move(path));
   }
   return projected;

@@ -27,16 +27,21 @@ std::vector<LayerSurfaces> classify_surfaces(const std::vector<ExPolygons>& slic
                                              const ClassifyOptions& options,
                                              const std::vector<ExPolygons>& covered) {
   const std::size_t n = slices.size();
-  std::vector<ExPolygons> top(n), bottom(n);
+  // Tops and bottoms of the whole slice, before the perimeters take their share: on a shallow
+  // slope each layer's top is a strip mostly under the walls, but the shells it asks for in
+  // the layers below reach into their fill areas.
+  std::vector<ExPolygons> raw_top(n), raw_bottom(n), top(n), bottom(n);
   tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
     const ExPolygons above = i + 1 < n ? slices[i + 1] : ExPolygons{};
     const ExPolygons below = i > 0 ? slices[i - 1] : ExPolygons{};
     if (options.top_solid_layers > 0) {
-      top[i] = drop_slivers(intersection_ex(diff_ex(slices[i], above), fill_areas[i]));
-      if (i < covered.size() && !covered[i].empty()) top[i] = drop_slivers(diff_ex(top[i], covered[i]));
+      raw_top[i] = diff_ex(slices[i], above);
+      if (i < covered.size() && !covered[i].empty()) raw_top[i] = diff_ex(raw_top[i], covered[i]);
+      top[i] = drop_slivers(intersection_ex(raw_top[i], fill_areas[i]));
     }
     if (options.bottom_solid_layers > 0) {
-      bottom[i] = drop_slivers(intersection_ex(diff_ex(slices[i], below), fill_areas[i]));
+      raw_bottom[i] = diff_ex(slices[i], below);
+      bottom[i] = drop_slivers(intersection_ex(raw_bottom[i], fill_areas[i]));
     }
   });
 
@@ -50,16 +55,16 @@ std::vector<LayerSurfaces> classify_surfaces(const std::vector<ExPolygons>& slic
     ExPolygons shells;
     const int up = options.top_solid_layers, down = options.bottom_solid_layers;
     for (int k = 1; k < up && i + static_cast<std::size_t>(k) < n; ++k) {
-      const ExPolygons& t = top[i + static_cast<std::size_t>(k)];
+      const ExPolygons& t = raw_top[i + static_cast<std::size_t>(k)];
       shells.insert(shells.end(), t.begin(), t.end());
     }
     for (int k = 1; k < down && static_cast<std::size_t>(k) <= i; ++k) {
-      const ExPolygons& b = bottom[i - static_cast<std::size_t>(k)];
+      const ExPolygons& b = raw_bottom[i - static_cast<std::size_t>(k)];
       shells.insert(shells.end(), b.begin(), b.end());
     }
     const ExPolygons skins = union_ex(s.top, s.bottom);
     if (!shells.empty()) {
-      s.internal_solid = diff_ex(intersection_ex(union_ex(shells), fill_areas[i]), skins);
+      s.internal_solid = drop_slivers(diff_ex(intersection_ex(union_ex(shells), fill_areas[i]), skins));
     }
     ExPolygons sparse = diff_ex(fill_areas[i], union_ex(skins, s.internal_solid));
     for (ExPolygon& e : sparse) {

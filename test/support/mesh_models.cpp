@@ -231,6 +231,58 @@ FacetSoup to_facet_soup(const TriangleMesh& mesh) {
   return soup;
 }
 
+namespace {
+
+// Appends the facets of 'mesh' moved by 'offset' to 'soup'.
+void append_moved(FacetSoup& soup, const TriangleMesh& mesh, const Vec3& offset) {
+  const FacetSoup part = to_facet_soup(mesh);
+  for (std::size_t f = 0; f < part.facets.size(); ++f) {
+    std::array<Vec3f, 3> corners = part.facets[f];
+    for (Vec3f& c : corners) c += offset.cast<float>();
+    soup.facets.push_back(corners);
+    soup.normals.push_back(part.normals[f]);
+  }
+}
+
+// Builds a mesh of several closed shells; each must stay closed and outward.
+TriangleMesh build_shells(const FacetSoup& soup, const std::string& model) {
+  MeshReport report;
+  TriangleMesh mesh = build_mesh(soup, &report);
+  if (!report.watertight() || report.flipped_facets != 0)
+    throw std::logic_error(model + " model is not watertight and consistently oriented: " +
+                           std::to_string(report.open_edges) + " open edges, " +
+                           std::to_string(report.non_manifold_edges) + " non-manifold edges, " +
+                           std::to_string(report.flipped_facets) + " flipped facets");
+  return mesh;
+}
+
+}  // namespace
+
+TriangleMesh make_slope_beside_post(double slope_deg, double size, double base_height, double post_side,
+                                    double post_height, double gap) {
+  FacetSoup soup;
+  append_moved(soup, make_box(Vec3(post_side, post_side, post_height)), Vec3(0.0, 0.5 * (size - post_side), 0.0));
+  append_moved(soup, make_tilted_box(size, base_height, slope_deg), Vec3(post_side + gap, 0.0, 0.0));
+  return build_shells(soup, "slope beside post");
+}
+
+TriangleMesh make_dome_under_roof(double sphere_radius, double size, double base_height, int grid, double gap,
+                                  double overhang, double clearance, double roof_thickness) {
+  const double half = 0.5 * size;
+  const double cap_top = base_height + sphere_radius - std::sqrt(sphere_radius * sphere_radius - 2.0 * half * half);
+  const double post_side = 5.0;
+  const double roof_bottom = cap_top + clearance;
+  const double post_x = size + gap;
+  FacetSoup soup;
+  append_moved(soup, make_sphere_cap_block(sphere_radius, size, base_height, grid), Vec3::Zero());
+  // The post stops inside the roof, so the two shells share no face.
+  append_moved(soup, make_box(Vec3(post_side, post_side, roof_bottom + 0.5 * roof_thickness)),
+               Vec3(post_x, half - 0.5 * post_side, 0.0));
+  append_moved(soup, make_box(Vec3(overhang + gap + post_side, post_side, roof_thickness)),
+               Vec3(size - overhang, half - 0.5 * post_side, roof_bottom));
+  return build_shells(soup, "dome under roof");
+}
+
 double quarter_sphere_section_area(double radius, double z) {
   if (z < 0.0 || z > radius) return 0.0;
   return 0.5 * M_PI * (radius * radius - z * z);

@@ -33,6 +33,20 @@ TriangleMesh make_sincos_waves(double size, double amplitude, double base_height
 // A wedge: 'length' long in x, 'width' in y, rising at 'angle_deg' from 'base_height' at x = 0.
 TriangleMesh make_ramp(double angle_deg, double length, double width, double base_height);
 
+// A 'size' x 'size' block whose top rises at 'slope_deg' in +x from 'base_height' (the tilted
+// box), with a 'post_side' x 'post_side' x 'post_height' post standing 'gap' before its low edge
+// (the post at x = 0, the block from x = post_side + gap), centred in y: the head printing the
+// low end of the slope would hit the post.
+TriangleMesh make_slope_beside_post(double slope_deg, double size, double base_height, double post_side,
+                                    double post_height, double gap);
+
+// A sphere-cap block (as make_sphere_cap_block) and, 'gap' beyond its x = size side, a 5 mm
+// square post carrying a roof slab 'roof_thickness' thick whose underside lies 'clearance' above
+// the cap's top and which reaches 'overhang' back over the cap. Two closed shells (post and roof
+// overlap inside), so the slicer unions them.
+TriangleMesh make_dome_under_roof(double sphere_radius, double size, double base_height, int grid, double gap,
+                                  double overhang, double clearance, double roof_thickness);
+
 // The facets of 'mesh' as a file would hold them (with its normals), for tests that damage a
 // model before building it again.
 FacetSoup to_facet_soup(const TriangleMesh& mesh);

@@ -24,7 +24,8 @@ struct NonplanarSurface {
   double z_min_mm = 0.0;
   double z_max_mm = 0.0;
   double max_slope_deg = 0.0;
-  ExPolygons projection;    // horizontal projection, clipped by the collision check
+  ExPolygons projection;        // horizontal projection, clipped by the collision check
+  ExPolygons found_projection;  // the projection as found, before clipping
 
   SurfaceVerdict verdict = SurfaceVerdict::Accepted;
   std::string reason;             // "too high: 12.3 mm > nonplanar_max_height_mm 10", ...

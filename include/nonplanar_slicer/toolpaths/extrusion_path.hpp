@@ -34,6 +34,8 @@ struct ExtrusionPath {
   double flow_factor = 1.0;
   // Follows the part's surface: Z changes along the path (a nonplanar shell).
   bool nonplanar = false;
+  // For a nonplanar shell: how far below the surface it runs (0 for the top shell).
+  double surface_depth_mm = 0.0;
 };
 
 // Everything printed at one layer, in print order once ordered.
