@@ -1,6 +1,7 @@
 // nps_slice: the command-line slicer (mesh in, G-code out, summary on the terminal); no ROS.
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -24,6 +25,7 @@ const char* kUsage =
     "                        or a path to a YAML profile\n"
     "  -s, --set KEY=VALUE   override one option (repeatable), e.g. --set layer_height_mm=0.3\n"
     "  -q, --quiet           no progress display\n"
+    "      --timings         print the wall time of each stage\n"
     "      --list-options    every option with its type and allowed range\n";
 
 std::string share_dir() {
@@ -43,6 +45,7 @@ struct Arguments {
   std::string model, output, profile = "generic_marlin";
   std::vector<std::pair<std::string, std::string>> sets;
   bool quiet = false;
+  bool timings = false;
 };
 
 // Returns false (after printing why) when the command line is unusable.
@@ -61,6 +64,7 @@ bool parse_arguments(int argc, char** argv, Arguments& args) {
       if (eq == std::string::npos || eq == 0) throw std::invalid_argument("--set wants KEY=VALUE, got '" + kv + "'");
       args.sets.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
     } else if (a == "-q" || a == "--quiet") args.quiet = true;
+    else if (a == "--timings") args.timings = true;
     else if (!a.empty() && a[0] == '-') throw std::invalid_argument("unknown option '" + a + "'");
     else if (args.model.empty()) args.model = a;
     else throw std::invalid_argument("more than one model given ('" + args.model + "', '" + a + "')");
@@ -128,19 +132,27 @@ int main(int argc, char** argv) {
         nps::load_profile(nps::resolve_profile_path(args.profile, share_dir() + "/config/printers"));
     for (const auto& [key, value] : args.sets) nps::set_option(config, key, value);
     const bool show_progress = !args.quiet && isatty(STDERR_FILENO);
-    nps::ProgressCallback progress;
-    if (show_progress) {
-      progress = [](const nps::Progress& p) {
+    // Stage timings: the time from each stage's first report to the next stage's.
+    std::vector<std::pair<std::string, std::chrono::steady_clock::time_point>> stages;
+    nps::ProgressCallback progress = [&](const nps::Progress& p) {
+      if (args.timings && (stages.empty() || stages.back().first != p.stage)) {
+        stages.emplace_back(p.stage, std::chrono::steady_clock::now());
+      }
+      if (show_progress) {
         const int width = 30, filled = static_cast<int>(p.fraction * width + 0.5);
         std::fprintf(stderr, "\r[%-*.*s] %3.0f%% %-12s", width, filled, "##############################",
                      100.0 * p.fraction, p.stage.c_str());
         std::fflush(stderr);
-        return true;
-      };
-    }
+      }
+      return true;
+    };
     const nps::SliceResult result = nps::slice_file(args.model, config, args.output, progress);
     if (show_progress) std::fputs("\r\033[K", stderr);
     print_summary(result, args.output);
+    for (std::size_t i = 0; i + 1 < stages.size(); ++i) {
+      const double seconds = std::chrono::duration<double>(stages[i + 1].second - stages[i].second).count();
+      std::printf("stage %-10s %.3f s\n", stages[i].first.c_str(), seconds);
+    }
     return 0;
   } catch (const nps::InputError& e) {
     std::fprintf(stderr, "\nnps_slice: error: %s\n", e.what());

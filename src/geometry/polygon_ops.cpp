@@ -247,6 +247,40 @@ Polygon simplify_polygon(const Polygon& polygon, coord_t tolerance) {
   return out;
 }
 
+std::vector<Vec3> simplify_path_3d(const std::vector<Vec3>& path, double tolerance_mm) {
+  if (path.size() < 3) return path;
+  std::vector<bool> keep(path.size(), false);
+  keep.front() = keep.back() = true;
+  const double tolerance2 = tolerance_mm * tolerance_mm;
+  std::vector<std::pair<std::size_t, std::size_t>> stack{{0, path.size() - 1}};
+  while (!stack.empty()) {
+    const auto [first, last] = stack.back();
+    stack.pop_back();
+    const Vec3 a = path[first], d = path[last] - a;
+    const double len2 = d.squaredNorm();
+    double worst = -1.0;
+    std::size_t worst_index = first;
+    for (std::size_t i = first + 1; i < last; ++i) {
+      const double t = len2 > 0.0 ? std::clamp((path[i] - a).dot(d) / len2, 0.0, 1.0) : 0.0;
+      const double e = (path[i] - (a + t * d)).squaredNorm();
+      if (e > worst) {
+        worst = e;
+        worst_index = i;
+      }
+    }
+    if (worst > tolerance2) {
+      keep[worst_index] = true;
+      stack.emplace_back(first, worst_index);
+      stack.emplace_back(worst_index, last);
+    }
+  }
+  std::vector<Vec3> out;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    if (keep[i]) out.push_back(path[i]);
+  }
+  return out;
+}
+
 ExPolygons simplify_ex(const ExPolygons& expolygons, coord_t tolerance) {
   Polygons loops;
   for (const Polygon& loop : to_polygons(expolygons)) {

@@ -54,7 +54,7 @@ std::vector<std::vector<int>> group_facets(const TriangleMesh& mesh, const std::
 // loops come out counter-clockwise and holes clockwise; a union tidies loops that touch. This
 // is linear in the facet count, where a union of every triangle is quadratic in Clipper.
 ExPolygons project_group(const TriangleMesh& mesh, const std::vector<int>& facets,
-                         const std::vector<int>& group_of, int group) {
+                         const std::vector<int>& group_of, int group, double resolution_mm) {
   std::unordered_map<int, std::vector<int>> edges_from;  // vertex -> boundary edges' ends
   for (int f : facets) {
     const auto& corners = mesh.facets[static_cast<std::size_t>(f)];
@@ -87,11 +87,12 @@ ExPolygons project_group(const TriangleMesh& mesh, const std::vector<int>& facet
       if (loop.size() >= 3) loops.push_back(std::move(loop));
     }
   }
-  return union_ex(loops);
+  // Simplified to the slices' resolution: a fine mesh gives a point every few micrometres.
+  return simplify_ex(union_ex(loops), scaled(resolution_mm));
 }
 
 NonplanarSurface measure(const TriangleMesh& mesh, std::vector<int> facets, int id,
-                         const std::vector<int>& group_of) {
+                         const std::vector<int>& group_of, double resolution_mm) {
   NonplanarSurface s;
   s.id = id;
   s.z_min_mm = INFINITY;
@@ -106,7 +107,7 @@ NonplanarSurface measure(const TriangleMesh& mesh, std::vector<int> facets, int 
     min_normal_z = std::min(min_normal_z, mesh.facet_normals[static_cast<std::size_t>(f)].z());
   }
   s.max_slope_deg = std::acos(std::clamp(min_normal_z, -1.0, 1.0)) * 180.0 / M_PI;
-  s.projection = project_group(mesh, facets, group_of, id);
+  s.projection = project_group(mesh, facets, group_of, id, resolution_mm);
   s.found_projection = s.projection;
   s.area_mm2 = area_mm2(s.projection);
   s.kept_area_mm2 = s.area_mm2;
@@ -137,7 +138,7 @@ std::vector<NonplanarSurface> find_candidate_surfaces(const TriangleMesh& mesh,
   std::vector<NonplanarSurface> surfaces;
   int id = 0;
   for (std::vector<int>& group : groups) {
-    NonplanarSurface s = measure(mesh, std::move(group), id, group_of);
+    NonplanarSurface s = measure(mesh, std::move(group), id, group_of, options.resolution_mm);
     ++id;
     char text[160];
     const double height = s.z_max_mm - s.z_min_mm;

@@ -10,7 +10,7 @@ namespace nps {
 
 RoomPlan make_room(const TriangleMesh& mesh, const std::vector<Layer>& layers,
                    std::vector<ExPolygons>& slices, const std::vector<NonplanarSurface>& surfaces,
-                   int shells, double shell_height_mm) {
+                   int shells, double shell_height_mm, double resolution_mm) {
   RoomPlan plan;
   plan.covered.resize(layers.size());
   if (shells <= 0 || layers.empty()) return plan;
@@ -29,7 +29,8 @@ RoomPlan make_room(const TriangleMesh& mesh, const std::vector<Layer>& layers,
     const std::vector<ExPolygons> raised = slice_mesh(mesh, planes);
     for (std::size_t k = 0; k < affected.size(); ++k) {
       const std::size_t i = affected[k];
-      const ExPolygons taken = diff_ex(s.projection, raised[k]);
+      // Simplified like the layer slices: dense contours would slow every later stage.
+      const ExPolygons taken = diff_ex(s.projection, simplify_ex(raised[k], scaled(resolution_mm)));
       slices[i] = diff_ex(slices[i], taken);
       plan.covered[i] = union_ex(plan.covered[i], s.projection);
     }

@@ -1,9 +1,18 @@
 // Planning and projecting the toolpaths of nonplanar shells.
 #include "nonplanar_slicer/nonplanar/shell_toolpaths.hpp"
 
+#include <tbb/parallel_for.h>
+
+#include "nonplanar_slicer/geometry/polygon_ops.hpp"
 #include "nonplanar_slicer/toolpaths/perimeters.hpp"
 
 namespace nps {
+namespace {
+
+// How far a projected path may leave the mesh after simplification.
+constexpr double kProjectionToleranceMm = 0.002;
+
+}  // namespace
 
 std::vector<ExtrusionPath> plan_shell_toolpaths(const NonplanarShell& shell,
                                                 const SurfaceHeightField& surface,
@@ -26,19 +35,20 @@ std::vector<ExtrusionPath> plan_shell_toolpaths(const NonplanarShell& shell,
   std::vector<IslandPaths> paths = build_island_paths(layer, islands, surfaces, shell_options);
   LayerToolpaths planar = order_layer(layer, {}, std::move(paths), shell_options, position);
 
-  std::vector<ExtrusionPath> projected;
-  projected.reserve(planar.paths.size());
-  std::vector<Vec2> xy;
-  for (ExtrusionPath& path : planar.paths) {
-    xy.clear();
+  // Paths project independently; the surface is only read.
+  tbb::parallel_for(std::size_t(0), planar.paths.size(), [&](std::size_t i) {
+    ExtrusionPath& path = planar.paths[i];
+    std::vector<Vec2> xy;
+    xy.reserve(path.points.size());
     for (const Vec3& p : path.points) xy.emplace_back(p.x(), p.y());
-    path.points = surface.project_path(xy, shell.depth_mm);
+    // On a fine mesh neighbouring facets are nearly coplanar: the split points that stay
+    // within a few micrometres of a straight line add G-code, not shape.
+    path.points = simplify_path_3d(surface.project_path(xy, shell.depth_mm), kProjectionToleranceMm);
     path.height_mm = shell.height_mm;
     path.nonplanar = true;
     path.surface_depth_mm = shell.depth_mm;
-    projected.push_back(std::move(path));
-  }
-  return projected;
+  });
+  return std::move(planar.paths);
 }
 
 }  // namespace nps

@@ -93,6 +93,37 @@ void SurfaceHeightField::gather(const Vec2& xy, int radius, std::vector<std::uin
   }
 }
 
+template <typename Visit>
+void SurfaceHeightField::for_cells_along(const Vec2& p, const Vec2& q, Visit visit) const {
+  // Grid traversal (Amanatides and Woo): step to whichever cell border the segment meets next.
+  int x = clamp_x(p.x()), y = clamp_y(p.y());
+  const int end_x = clamp_x(q.x()), end_y = clamp_y(q.y());
+  const Vec2 d = q - p;
+  const int step_x = d.x() > 0 ? 1 : -1, step_y = d.y() > 0 ? 1 : -1;
+  auto border_t = [&](double from, double delta, int cell, int step, double origin) {
+    if (delta == 0.0) return std::numeric_limits<double>::infinity();
+    const double border = origin + (cell + (step > 0 ? 1 : 0)) * cell_mm_;
+    return (border - from) / delta;
+  };
+  double t_x = border_t(p.x(), d.x(), x, step_x, origin_.x());
+  double t_y = border_t(p.y(), d.y(), y, step_y, origin_.y());
+  const double dt_x = d.x() != 0.0 ? cell_mm_ / std::abs(d.x()) : INFINITY;
+  const double dt_y = d.y() != 0.0 ? cell_mm_ / std::abs(d.y()) : INFINITY;
+  visit(cell_of(x, y));
+  const int limit = std::abs(end_x - x) + std::abs(end_y - y);
+  for (int k = 0; k < limit; ++k) {
+    if (t_x < t_y) {
+      x += step_x;
+      t_x += dt_x;
+    } else {
+      y += step_y;
+      t_y += dt_y;
+    }
+    if (x < 0 || y < 0 || x >= static_cast<int>(nx_) || y >= static_cast<int>(ny_)) break;
+    visit(cell_of(x, y));
+  }
+}
+
 double SurfaceHeightField::height_at(const Vec2& xy) const {
   if (facets_.empty()) return std::numeric_limits<double>::quiet_NaN();
   std::vector<std::uint32_t> candidates;
@@ -139,10 +170,13 @@ std::vector<Vec3> SurfaceHeightField::project_path(const std::vector<Vec2>& xy, 
     const Vec2& p = xy[i - 1];
     const Vec2& q = xy[i];
     const double length = (q - p).norm();
-    // The facets along the segment: every cell within one cell of points a cell apart.
+    // The facets along the segment: those of every cell it passes through. A crossing with a
+    // facet's edge lies in that facet's bounding box, whose cells all list the facet.
     candidates.clear();
-    const int steps = static_cast<int>(std::ceil(length / cell_mm_));
-    for (int k = 0; k <= steps; ++k) gather(p + (q - p) * (static_cast<double>(k) / std::max(1, steps)), 1, candidates);
+    for_cells_along(p, q, [&](std::size_t cell) {
+      candidates.insert(candidates.end(), cell_entries_.begin() + cell_start_[cell],
+                        cell_entries_.begin() + cell_start_[cell + 1]);
+    });
     std::sort(candidates.begin(), candidates.end());
     candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
     cuts.clear();

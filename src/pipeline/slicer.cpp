@@ -78,6 +78,7 @@ RoomPlan plan_nonplanar(const PrintConfig& c, const TriangleMesh& mesh, SliceRes
   find.max_angle_deg = c.nonplanar_max_angle_deg;
   find.max_height_mm = c.nonplanar_max_height_mm;
   find.min_area_mm2 = c.nonplanar_min_area_mm2;
+  find.resolution_mm = c.resolution_mm;
   result.surfaces = find_candidate_surfaces(mesh, find);
   ConeCheckOptions cone;
   cone.cone_angle_deg = c.printhead_cone_angle_deg;
@@ -97,7 +98,8 @@ RoomPlan plan_nonplanar(const PrintConfig& c, const TriangleMesh& mesh, SliceRes
   } else if (printed == 0) {
     result.notes.push_back("nonplanar: every candidate surface was rejected (see the report); sliced planar");
   }
-  return make_room(mesh, result.layers, result.slices, result.surfaces, c.top_solid_layers, c.layer_height_mm);
+  return make_room(mesh, result.layers, result.slices, result.surfaces, c.top_solid_layers, c.layer_height_mm,
+                   c.resolution_mm);
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 // Polygon operations over Clipper; the suffix names the result type (_ex: ExPolygons, _pl: polylines).
 #pragma once
 
+#include <vector>
+
 #include "nonplanar_slicer/geometry/polygon.hpp"
 
 namespace nps {
@@ -52,5 +54,9 @@ Polygon simplify_polygon(const Polygon& polygon, coord_t tolerance);
 ExPolygons simplify_ex(const ExPolygons& expolygons, coord_t tolerance);
 
 double length_mm(const Polyline& polyline, bool closed);
+
+// Douglas-Peucker in 3D (millimetres), keeping the end points: drops the points that lie
+// within 'tolerance_mm' of the simplified path.
+std::vector<Vec3> simplify_path_3d(const std::vector<Vec3>& path, double tolerance_mm);
 
 }  // namespace nps

@@ -32,9 +32,9 @@ struct RoomPlan {
 // printed at the home layer minus s, 's * shell_height_mm' below the surface. Inside the
 // surface's projection, planar layer i keeps only where the surface lies at least the stack's
 // thickness above its slice plane (the mesh's slice at slice_z + thickness): the stack takes
-// the rest. 'slices' are changed in place.
+// the rest. 'slices' are changed in place; new contours are simplified to 'resolution_mm'.
 RoomPlan make_room(const TriangleMesh& mesh, const std::vector<Layer>& layers,
                    std::vector<ExPolygons>& slices, const std::vector<NonplanarSurface>& surfaces,
-                   int shells, double shell_height_mm);
+                   int shells, double shell_height_mm, double resolution_mm);
 
 }  // namespace nps

@@ -39,6 +39,7 @@ struct SurfaceFindOptions {
   double min_area_mm2 = 20.0;
   // Surfaces flatter than this are printed exactly by planar layers: nothing to gain.
   double min_height_mm = 0.01;
+  double resolution_mm = 0.0125;  // the projection is simplified to this
 };
 
 // Groups the facets of 'mesh' (placed on the bed) with normal.z >= cos(max_angle) into

@@ -33,6 +33,9 @@ class SurfaceHeightField {
   int clamp_y(double y) const;
   // Facet indices in the cells within 'radius' cells of the cell holding 'xy'.
   void gather(const Vec2& xy, int radius, std::vector<std::uint32_t>& out) const;
+  // Calls visit(cell) for every cell segment p-q passes through, in order.
+  template <typename Visit>
+  void for_cells_along(const Vec2& p, const Vec2& q, Visit visit) const;
   double plane_z(const Facet& f, const Vec2& p) const { return f.zx * p.x() + f.zy * p.y() + f.z0; }
 
   std::vector<Facet> facets_;
