@@ -56,3 +56,12 @@ end_gcode: |
   G90 ; absolute moves
   G28 X0 Y0 ; park the head
   M84 ; motors off
+
+# Nonplanar top layers. The printhead as a cone around the nozzle (thesis, Ultimaker 2, whole
+# head: 8 degrees up to 50 mm); ultimaker2_nozzle_only.yaml models the nozzle alone.
+nonplanar_layers: true
+nonplanar_max_angle_deg: 20
+nonplanar_max_height_mm: 10
+nonplanar_min_area_mm2: 20
+printhead_cone_angle_deg: 8
+printhead_cone_height_mm: 50

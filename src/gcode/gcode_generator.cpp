@@ -2,6 +2,7 @@
 #include "nonplanar_slicer/gcode/gcode_generator.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <cctype>
 #include <cmath>
 #include <sstream>
@@ -21,6 +22,8 @@ constexpr double kPi = 3.14159265358979323846;
 // keep their own heights.
 constexpr double kHeightMapCellMm = 0.25;
 constexpr double kHeightMapMarginMm = 2.0;
+// Beads this far below the lowest travel still count, for rounding and bead height.
+constexpr double kHeightMapFloorMarginMm = 1.0;
 // How far a lifted travel stays above the highest material it crosses when that material is
 // higher than both of its ends (so the nozzle does not graze the top of a tall part).
 constexpr double kTravelClearanceMm = 0.2;
@@ -288,6 +291,19 @@ class GcodeGeneration {
   double last_height_mm_ = -1.0;
 };
 
+// Travels only ever go below the layer's height towards a nonplanar path, so none goes lower
+// than the lowest nonplanar point; material under it cannot be in the way of any travel.
+double lowest_travel_z(const std::vector<LayerToolpaths>& layers) {
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const LayerToolpaths& layer : layers) {
+    for (const ExtrusionPath& path : layer.paths) {
+      if (!path.nonplanar) continue;
+      for (const Vec3& p : path.points) lowest = std::min(lowest, p.z());
+    }
+  }
+  return lowest;
+}
+
 }  // namespace
 
 double extrusion_cross_section_mm2(double width_mm, double height_mm) {
@@ -298,9 +314,9 @@ double extrusion_cross_section_mm2(double width_mm, double height_mm) {
 
 GcodeStats generate_gcode(const std::vector<LayerToolpaths>& layers, const PrintConfig& config,
                           std::ostream& out, const ProgressCallback& progress) {
-  GcodeGeneration generation(
-      config, out,
-      PrintedHeightMap::covering(layers, kHeightMapCellMm, kHeightMapMarginMm));
+  PrintedHeightMap height_map = PrintedHeightMap::covering(layers, kHeightMapCellMm, kHeightMapMarginMm);
+  height_map.set_floor(lowest_travel_z(layers) - kHeightMapFloorMarginMm);
+  GcodeGeneration generation(config, out, std::move(height_map));
   generation.write_start();
   const int layer_count = static_cast<int>(layers.size());
   for (int i = 0; i < layer_count; ++i) {

@@ -77,13 +77,26 @@ void PrintedHeightMap::for_each_cell_near(const Vec3& from, const Vec3& to, doub
 }
 
 void PrintedHeightMap::add_extrusion(const Vec3& from, const Vec3& to, double radius_mm) {
-  for_each_cell_near(from, to, radius_mm, [this](std::size_t cell, double, double high) {
-    height_[cell] = std::max(height_[cell], high);
-  });
+  if (height_.empty()) return;
+  highest_ = std::max({highest_, from.z(), to.z()});
+  if (std::max(from.z(), to.z()) < floor_z_) return;
+  pending_.push_back({from, to, radius_mm});
 }
 
-double PrintedHeightMap::max_height_near(const Vec3& from, const Vec3& to,
-                                         double radius_mm) const {
+void PrintedHeightMap::mark_pending() {
+  for (const Bead& bead : pending_) {
+    for_each_cell_near(bead.from, bead.to, bead.radius_mm, [this](std::size_t cell, double, double high) {
+      height_[cell] = std::max(height_[cell], high);
+    });
+  }
+  pending_.clear();
+}
+
+double PrintedHeightMap::max_height_near(const Vec3& from, const Vec3& to, double radius_mm) {
+  // Nothing printed is higher than the move's lower end: the highest Z anywhere is as good an
+  // answer for a caller that only asks whether material rises above the move.
+  if (highest_ <= std::min(from.z(), to.z()) + kToleranceMm) return highest_;
+  mark_pending();
   double highest = kNothing;
   for_each_cell_near(from, to, radius_mm, [this, &highest](std::size_t cell, double, double) {
     highest = std::max(highest, height_[cell]);
@@ -91,8 +104,9 @@ double PrintedHeightMap::max_height_near(const Vec3& from, const Vec3& to,
   return highest;
 }
 
-bool PrintedHeightMap::move_stays_above(const Vec3& from, const Vec3& to,
-                                        double radius_mm) const {
+bool PrintedHeightMap::move_stays_above(const Vec3& from, const Vec3& to, double radius_mm) {
+  if (highest_ <= std::min(from.z(), to.z()) + kToleranceMm) return true;
+  mark_pending();
   bool above = true;
   for_each_cell_near(from, to, radius_mm, [this, &above](std::size_t cell, double low, double) {
     if (low < height_[cell] - kToleranceMm) above = false;

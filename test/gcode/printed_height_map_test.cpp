@@ -11,7 +11,7 @@ namespace {
 PrintedHeightMap empty_map() { return PrintedHeightMap(Vec2(0, 0), Vec2(100, 100), 0.25); }
 
 TEST(PrintedHeightMap, NothingPrintedIsMinusInfinity) {
-  const PrintedHeightMap map = empty_map();
+  PrintedHeightMap map = empty_map();
   EXPECT_EQ(map.max_height_near({10, 10, 1}, {20, 20, 1}, 0.2), -INFINITY);
   EXPECT_TRUE(map.move_stays_above({10, 10, 0}, {20, 20, 0}, 0.2));
 }
@@ -39,7 +39,7 @@ TEST(PrintedHeightMap, SlopedLineKeepsItsLocalHeight) {
 }
 
 TEST(PrintedHeightMap, HugeAreaGetsCoarserCells) {
-  const PrintedHeightMap map(Vec2(0, 0), Vec2(5000, 5000), 0.25);
+  PrintedHeightMap map(Vec2(0, 0), Vec2(5000, 5000), 0.25);
   EXPECT_GT(map.cell_mm(), 0.25);
   const double cells = std::pow(5000.0 / map.cell_mm() + 1.0, 2);
   EXPECT_LE(cells, static_cast<double>(PrintedHeightMap::kMaxCells));

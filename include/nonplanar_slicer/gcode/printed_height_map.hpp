@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 #include "nonplanar_slicer/geometry/point.hpp"
@@ -15,6 +16,10 @@ namespace nps {
 // plus half the cell diagonal, and a segment is cut into pieces no longer than a cell, each
 // piece giving its highest Z to the cells it marks and its lowest Z to the cells it is checked
 // against. Outside the grid nothing is printed.
+//
+// Extrusions reach the grid only when a query needs it: as long as a move stays above the
+// highest Z printed anywhere (every travel of a planar print), the answer needs no grid, and
+// marking every bead of a planar print would cost more than slicing it.
 class PrintedHeightMap {
  public:
   // Covers 'min_xy'..'max_xy' (mm) with cells of 'cell_mm' (grown so the grid stays below
@@ -28,13 +33,16 @@ class PrintedHeightMap {
   // Records an extrusion from 'from' to 'to' whose bead reaches 'radius_mm' to each side.
   void add_extrusion(const Vec3& from, const Vec3& to, double radius_mm);
 
+  // Promises that no query will reach below 'z_mm': beads entirely below it are not marked.
+  void set_floor(double z_mm) { floor_z_ = z_mm; }
+
   // The highest printed Z within 'radius_mm' of the XY segment 'from'..'to' (-infinity when
   // nothing is printed there).
-  double max_height_near(const Vec3& from, const Vec3& to, double radius_mm) const;
+  double max_height_near(const Vec3& from, const Vec3& to, double radius_mm);
 
   // True when the straight move 'from'..'to' (Z interpolated along it) is nowhere below the
   // material printed within 'radius_mm' of it.
-  bool move_stays_above(const Vec3& from, const Vec3& to, double radius_mm) const;
+  bool move_stays_above(const Vec3& from, const Vec3& to, double radius_mm);
 
   double cell_mm() const { return cell_mm_; }
 
@@ -45,6 +53,16 @@ class PrintedHeightMap {
   // within 'radius_mm' of that piece.
   template <typename Visit>
   void for_each_cell_near(const Vec3& from, const Vec3& to, double radius_mm, Visit visit) const;
+  // Marks the extrusions recorded since the last query.
+  void mark_pending();
+
+  struct Bead {
+    Vec3 from, to;
+    double radius_mm;
+  };
+  std::vector<Bead> pending_;
+  double highest_ = -std::numeric_limits<double>::infinity();  // over everything recorded
+  double floor_z_ = -std::numeric_limits<double>::infinity();
 
   Vec2 origin_;  // lower corner of cell (0, 0)
   double cell_mm_;
