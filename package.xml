@@ -22,5 +22,8 @@
   <depend>tbb</depend>
   <depend>assimp</depend>
   <depend>yaml-cpp</depend>
+  <depend>liburdfdom-dev</depend>
+  <depend>fcl</depend>
+  <depend>octomap</depend>
   <test_depend>gtest</test_depend>
 </package>
