@@ -47,6 +47,7 @@ std::vector<ExtrusionPath> plan_shell_toolpaths(const NonplanarShell& shell,
     path.height_mm = shell.height_mm;
     path.nonplanar = true;
     path.surface_depth_mm = shell.depth_mm;
+    path.surface_id = shell.surface_id;
   });
   return std::move(planar.paths);
 }

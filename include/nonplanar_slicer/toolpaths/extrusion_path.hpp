@@ -36,6 +36,8 @@ struct ExtrusionPath {
   bool nonplanar = false;
   // For a nonplanar shell: how far below the surface it runs (0 for the top shell).
   double surface_depth_mm = 0.0;
+  // For a nonplanar shell: the id of its surface (-1 for planar paths).
+  int surface_id = -1;
 };
 
 // Everything printed at one layer, in print order once ordered.

@@ -1,0 +1,39 @@
+// The volume printed so far, as an OctoMap, filled in print order and queried through FCL.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <octomap/OcTree.h>
+
+#include "nonplanar_slicer/geometry/point.hpp"
+
+namespace nps {
+
+class PrintedVolume {
+ public:
+  // 'resolution_mm': the voxel edge. The tree works in millimetres.
+  explicit PrintedVolume(double resolution_mm);
+
+  // Adds the bead of an extrusion from 'from' to 'to' (nozzle tip positions): a box 'width_mm'
+  // wide, reaching 'height_mm' down from the tip, along the segment.
+  void add_extrusion(const Vec3& from, const Vec3& to, double width_mm, double height_mm);
+
+  bool empty() const { return occupied_voxels_ == 0; }
+  std::size_t occupied_voxels() const { return occupied_voxels_; }
+  double resolution_mm() const { return resolution_mm_; }
+
+  // The tree, with inner nodes brought up to date (FCL reads them).
+  std::shared_ptr<const octomap::OcTree> tree();
+
+  // Writes the tree as a binary .bt file octovis can show; InputError when it cannot.
+  void save_bt(const std::string& path);
+
+ private:
+  double resolution_mm_;
+  std::shared_ptr<octomap::OcTree> tree_;
+  std::size_t occupied_voxels_ = 0;
+  bool dirty_ = false;
+};
+
+}  // namespace nps
