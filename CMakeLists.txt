@@ -59,12 +59,13 @@ endforeach()
 # FCL (built with OctoMap support on Debian), OctoMap and urdfdom serve the head collision check.
 target_link_libraries(nps_collision PUBLIC fcl ${OCTOMAP_LIBRARIES} ${urdfdom_LIBRARIES})
 target_include_directories(nps_collision PUBLIC ${OCTOMAP_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
+# Where the pipeline finds urdf/ and config/ unless $NPS_SHARE_DIR says otherwise.
+target_compile_definitions(nps_pipeline PRIVATE NPS_PACKAGE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 add_library(nps_core INTERFACE)
 target_link_libraries(nps_core INTERFACE nps_pipeline)
 
 add_executable(nps_slice tools/nps_slice.cpp)
 target_link_libraries(nps_slice PRIVATE nps_core)
-target_compile_definitions(nps_slice PRIVATE NPS_SHARE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 set_target_properties(nps_slice PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # Meshes the tests (and the model tool) build themselves.

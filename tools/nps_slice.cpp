@@ -11,6 +11,7 @@
 
 #include "nonplanar_slicer/common/error.hpp"
 #include "nonplanar_slicer/config/print_config.hpp"
+#include "nonplanar_slicer/pipeline/head_review.hpp"
 #include "nonplanar_slicer/pipeline/slicer.hpp"
 
 namespace {
@@ -26,12 +27,9 @@ const char* kUsage =
     "  -s, --set KEY=VALUE   override one option (repeatable), e.g. --set layer_height_mm=0.3\n"
     "  -q, --quiet           no progress display\n"
     "      --timings         print the wall time of each stage\n"
+    "      --save-volume F   write the printed volume of the head check as an OctoMap (.bt)\n"
     "      --list-options    every option with its type and allowed range\n";
 
-std::string share_dir() {
-  if (const char* dir = std::getenv("NPS_SHARE_DIR")) return dir;
-  return NPS_SHARE_DIR;
-}
 
 std::string format_duration(double seconds) {
   const long s = std::lround(seconds);
@@ -46,6 +44,7 @@ struct Arguments {
   std::vector<std::pair<std::string, std::string>> sets;
   bool quiet = false;
   bool timings = false;
+  std::string volume_bt;
 };
 
 // Returns false (after printing why) when the command line is unusable.
@@ -65,6 +64,7 @@ bool parse_arguments(int argc, char** argv, Arguments& args) {
       args.sets.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
     } else if (a == "-q" || a == "--quiet") args.quiet = true;
     else if (a == "--timings") args.timings = true;
+    else if (a == "--save-volume") args.volume_bt = value("--save-volume");
     else if (!a.empty() && a[0] == '-') throw std::invalid_argument("unknown option '" + a + "'");
     else if (args.model.empty()) args.model = a;
     else throw std::invalid_argument("more than one model given ('" + args.model + "', '" + a + "')");
@@ -94,6 +94,15 @@ void print_summary(const nps::SliceResult& r, const std::string& output) {
                 s.z_max_mm, s.max_slope_deg, nps::verdict_name(s.verdict));
     if (s.verdict == nps::SurfaceVerdict::Clipped) std::printf(" (%.1f mm2 kept)", s.kept_area_mm2);
     std::printf("%s%s\n", s.reason.empty() ? "" : ": ", s.reason.c_str());
+  }
+  // The first few collisions say enough; a hopeless surface has hundreds.
+  constexpr std::size_t kListed = 5;
+  for (std::size_t i = 0; i < r.head_collisions.size() && i < kListed; ++i) {
+    const nps::HeadCollision& c = r.head_collisions[i];
+    std::printf("printhead:      surface %d: %s\n", c.surface_id, nps::describe(c).c_str());
+  }
+  if (r.head_collisions.size() > kListed) {
+    std::printf("printhead:      %zu more collision(s)\n", r.head_collisions.size() - kListed);
   }
   if (specks > 0) std::printf("nonplanar:      %d more candidate(s) rejected as too small (nonplanar_min_area_mm2)\n", specks);
   const nps::Vec3 size = r.part_bounds.size();
@@ -129,7 +138,7 @@ int main(int argc, char** argv) {
   }
   try {
     nps::PrintConfig config =
-        nps::load_profile(nps::resolve_profile_path(args.profile, share_dir() + "/config/printers"));
+        nps::load_profile(nps::resolve_profile_path(args.profile, nps::default_package_dir() + "/config/printers"));
     for (const auto& [key, value] : args.sets) nps::set_option(config, key, value);
     const bool show_progress = !args.quiet && isatty(STDERR_FILENO);
     // Stage timings: the time from each stage's first report to the next stage's.
@@ -146,7 +155,7 @@ int main(int argc, char** argv) {
       }
       return true;
     };
-    const nps::SliceResult result = nps::slice_file(args.model, config, args.output, progress);
+    const nps::SliceResult result = nps::slice_file(args.model, config, args.output, progress, nps::default_package_dir(), args.volume_bt);
     if (show_progress) std::fputs("\r\033[K", stderr);
     print_summary(result, args.output);
     for (std::size_t i = 0; i + 1 < stages.size(); ++i) {

@@ -55,3 +55,8 @@ end_gcode: |
   G90 ; absolute moves
   G28 X0 ; park X
   M84 ; motors off
+
+# The printhead for the collision check: cone (fast, the thesis's model), or urdf / both (the
+# real head of printhead_urdf in FCL against an OctoMap of the printed volume; slower)
+collision_model: cone
+printhead_urdf: urdf/e3d_slim.urdf

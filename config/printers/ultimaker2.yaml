@@ -65,3 +65,8 @@ nonplanar_max_height_mm: 10
 nonplanar_min_area_mm2: 20
 printhead_cone_angle_deg: 8
 printhead_cone_height_mm: 50
+
+# The printhead for the collision check: both = the cone first, then the real head of
+# printhead_urdf in FCL against an OctoMap of the printed volume (slower; cone alone is fast)
+collision_model: both
+printhead_urdf: urdf/ultimaker2.urdf

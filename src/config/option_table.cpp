@@ -98,6 +98,11 @@ std::vector<OptionSpec> build_option_table() {
       NPS_OPTION(nonplanar_min_area_mm2, 0.0, 1e6),
       NPS_OPTION(printhead_cone_angle_deg, 1.0, 89.0),
       NPS_OPTION(printhead_cone_height_mm, 0.5, 500.0),
+      NPS_TEXT_OPTION(collision_model),
+      NPS_TEXT_OPTION(printhead_urdf),
+      NPS_OPTION(collision_voxel_mm, 0.05, 5.0),
+      NPS_OPTION(collision_sample_spacing_mm, 0.05, 10.0),
+      NPS_OPTION(collision_tip_clearance_mm, 0.0, 5.0),
       // Resource limits
       NPS_OPTION(max_facets, 1, 2000000000),
       NPS_OPTION(max_file_size_mb, 1, 1000000),
@@ -148,6 +153,12 @@ const std::vector<std::string>& enum_names<InfillPattern>() {
 template <>
 const std::vector<std::string>& enum_names<SeamPosition>() {
   static const std::vector<std::string> names = {"nearest", "aligned", "rear"};
+  return names;
+}
+
+template <>
+const std::vector<std::string>& enum_names<CollisionModel>() {
+  static const std::vector<std::string> names = {"cone", "urdf", "both"};
   return names;
 }
 
@@ -220,8 +231,7 @@ std::optional<std::string> format_option(const PrintConfig& config, const std::s
           return std::to_string(value);
         } else if constexpr (std::is_same_v<Value, std::string>) {
           return value;
-        } else if constexpr (std::is_same_v<Value, InfillPattern> ||
-                             std::is_same_v<Value, SeamPosition>) {
+        } else if constexpr (std::is_enum_v<Value>) {
           return enum_names<Value>().at(static_cast<std::size_t>(value));
         } else {
           return format_array(value.data(), value.size());

@@ -111,8 +111,7 @@ void assign_option(PrintConfig& config, const OptionSpec& spec, const YAML::Node
         } else if constexpr (std::is_same_v<Value, std::string>) {
           if (!node.IsScalar()) fail_type(source, spec, node, "text");
           config.*member = node.Scalar();
-        } else if constexpr (std::is_same_v<Value, InfillPattern> ||
-                             std::is_same_v<Value, SeamPosition>) {
+        } else if constexpr (std::is_enum_v<Value>) {
           config.*member = read_enum<Value>(source, spec, node);
         } else {
           config.*member = read_array<std::tuple_size_v<Value>>(source, spec, node);
@@ -239,12 +238,14 @@ std::string enum_choices() {
 }
 
 std::string allowed_text(const OptionSpec& spec) {
-  if (std::holds_alternative<InfillPattern PrintConfig::*>(spec.member)) {
-    return enum_choices<InfillPattern>();
-  }
-  if (std::holds_alternative<SeamPosition PrintConfig::*>(spec.member)) {
-    return enum_choices<SeamPosition>();
-  }
+  const std::string choices = std::visit(
+      [](auto member) {
+        using Value = std::remove_reference_t<decltype(PrintConfig().*member)>;
+        if constexpr (std::is_enum_v<Value>) return enum_choices<Value>();
+        return std::string();
+      },
+      spec.member);
+  if (!choices.empty()) return choices;
   if (std::holds_alternative<bool PrintConfig::*>(spec.member)) return "true | false";
   if (std::holds_alternative<std::string PrintConfig::*>(spec.member)) return "text";
   return range_text(spec);

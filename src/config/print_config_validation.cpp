@@ -72,6 +72,11 @@ void check_width(const char* key, double width, double nozzle, double layer_heig
 
 void validate(const PrintConfig& config) {
   check_ranges(config);
+  if (config.nonplanar_layers && config.collision_model != CollisionModel::Cone && config.printhead_urdf.empty()) {
+    throw InputError("collision_model = " + enum_names<CollisionModel>().at(static_cast<std::size_t>(config.collision_model)) +
+                     " needs the printhead's URDF, but printhead_urdf is empty; name one (e.g. urdf/ultimaker2.urdf) "
+                     "or set collision_model: cone");
+  }
   const double nozzle = config.nozzle_diameter_mm;
   check_layer_height("layer_height_mm", config.layer_height_mm, nozzle);
   check_layer_height("first_layer_height_mm", config.first_layer_height_mm, nozzle);

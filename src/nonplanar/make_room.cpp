@@ -7,6 +7,12 @@
 #include "nonplanar_slicer/slicing/slice_mesh.hpp"
 
 namespace nps {
+namespace {
+
+// Added to a lower shell's distance from planar material beside it.
+constexpr double kBorderMarginMm = 0.1;
+
+}  // namespace
 
 RoomPlan make_room(const TriangleMesh& mesh, const std::vector<Layer>& layers,
                    std::vector<ExPolygons>& slices, const std::vector<NonplanarSurface>& surfaces,
@@ -27,12 +33,14 @@ RoomPlan make_room(const TriangleMesh& mesh, const std::vector<Layer>& layers,
       planes.push_back(z + thickness);
     }
     const std::vector<ExPolygons> raised = slice_mesh(mesh, planes);
+    ExPolygons beside;  // planar material around the stack, at the stack's heights
     for (std::size_t k = 0; k < affected.size(); ++k) {
       const std::size_t i = affected[k];
       // Simplified like the layer slices: dense contours would slow every later stage.
       const ExPolygons taken = diff_ex(s.projection, simplify_ex(raised[k], scaled(resolution_mm)));
       slices[i] = diff_ex(slices[i], taken);
       plan.covered[i] = union_ex(plan.covered[i], s.projection);
+      beside = union_ex(beside, diff_ex(slices[i], s.projection));
     }
     // The layer just under the affected ones may see the cut layer above it as a top.
     if (!affected.empty() && affected.front() > 0) {
@@ -51,7 +59,12 @@ RoomPlan make_room(const TriangleMesh& mesh, const std::vector<Layer>& layers,
       np.layer_index = std::max(0, home - shell);
       np.depth_mm = shell * shell_height_mm;
       np.height_mm = shell_height_mm;
-      np.area = s.projection;
+      // A lower shell runs its depth below the planar material beside the stack, which stands
+      // up to half a layer above the surface: it keeps away from it by that height plus a
+      // margin (a 45 degree nozzle clears a step as high as it is away).
+      const double keep_away = shell == 0 ? 0.0 : np.depth_mm + 0.5 * shell_height_mm + kBorderMarginMm;
+      np.area = keep_away > 0.0 && !beside.empty() ? diff_ex(s.projection, offset_ex(beside, scaled(keep_away)))
+                                                   : s.projection;
       plan.shells.push_back(std::move(np));
     }
   }

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -17,6 +18,7 @@
 #include "nonplanar_slicer/nonplanar/layer_collision_check.hpp"
 #include "nonplanar_slicer/nonplanar/make_room.hpp"
 #include "nonplanar_slicer/nonplanar/shell_toolpaths.hpp"
+#include "nonplanar_slicer/pipeline/head_review.hpp"
 #include "nonplanar_slicer/slicing/classify_surfaces.hpp"
 #include "nonplanar_slicer/toolpaths/layer_toolpaths.hpp"
 #include "nonplanar_slicer/toolpaths/skirt_brim.hpp"
@@ -68,7 +70,8 @@ std::vector<PlanarPath> first_layer_adhesion(const PrintConfig& config, const Ex
 }
 
 // Finds, checks and makes room for the nonplanar surfaces; notes say why when none is printed.
-RoomPlan plan_nonplanar(const PrintConfig& c, const TriangleMesh& mesh, SliceResult& result) {
+RoomPlan plan_nonplanar(const PrintConfig& c, const TriangleMesh& mesh, const std::map<int, HeadCut>& cuts,
+                        SliceResult& result) {
   if (!c.nonplanar_layers) return {};
   if (c.top_solid_layers == 0) {
     result.notes.push_back("nonplanar: top_solid_layers = 0 leaves no top shell to print nonplanar; sliced planar");
@@ -85,11 +88,14 @@ RoomPlan plan_nonplanar(const PrintConfig& c, const TriangleMesh& mesh, SliceRes
   cone.cone_height_mm = c.printhead_cone_height_mm;
   cone.min_area_mm2 = c.nonplanar_min_area_mm2;
   cone.resolution_mm = c.resolution_mm;
-  int printed = 0;
-  for (NonplanarSurface& s : result.surfaces) {
-    if (s.verdict != SurfaceVerdict::Rejected) check_layer_collisions(s, result.layers, result.slices, cone);
-    if (s.verdict != SurfaceVerdict::Rejected) ++printed;
+  if (c.collision_model != CollisionModel::Urdf) {
+    for (NonplanarSurface& s : result.surfaces) {
+      if (s.verdict != SurfaceVerdict::Rejected) check_layer_collisions(s, result.layers, result.slices, cone);
+    }
   }
+  apply_head_cuts(cuts, c.nonplanar_min_area_mm2, result.surfaces);
+  const auto printed = std::count_if(result.surfaces.begin(), result.surfaces.end(),
+                                     [](const NonplanarSurface& s) { return s.verdict != SurfaceVerdict::Rejected; });
   if (result.surfaces.empty()) {
     char text[160];
     std::snprintf(text, sizeof text, "nonplanar: no upward facet within nonplanar_max_angle_deg = %.1f; sliced planar",
@@ -104,15 +110,75 @@ RoomPlan plan_nonplanar(const PrintConfig& c, const TriangleMesh& mesh, SliceRes
 
 }  // namespace
 
-Slicer::Slicer(PrintConfig config) : config_(std::move(config)) { validate(config_); }
+std::string default_package_dir() {
+  if (const char* dir = std::getenv("NPS_SHARE_DIR")) return dir;
+  return NPS_PACKAGE_DIR;
+}
+
+struct Slicer::HeadCuts {
+  std::map<int, HeadCut> by_surface;
+};
+
+Slicer::Slicer(PrintConfig config, const std::string& package_dir) : config_(std::move(config)) {
+  validate(config_);
+  if (config_.nonplanar_layers && config_.collision_model != CollisionModel::Cone) {
+    const std::string& urdf = config_.printhead_urdf;
+    const std::string path = !urdf.empty() && urdf[0] == '/' ? urdf : package_dir + "/" + urdf;
+    printer_ = std::make_shared<PrinterModel>(PrinterModel::from_urdf_file(path, package_dir));
+  }
+}
+
+// Rounds of the head review: clip, plan again; after the last, surfaces still hit are dropped.
+constexpr int kHeadReviewRounds = 3;
 
 SliceResult Slicer::plan(TriangleMesh mesh, const ProgressCallback& progress) const {
   const auto started = std::chrono::steady_clock::now();
+  report_progress(progress, {"place", 0.05, -1});
+  place_mesh(mesh, placement_of(config_), Vec2(config_.bed_size_mm[0], config_.bed_size_mm[1]));
+  HeadCuts cuts;
+  std::vector<HeadCollision> first_collisions;
+  for (int round = 0;; ++round) {
+    SliceResult result = plan_once(mesh, progress, cuts);
+    const bool any_printed = std::any_of(result.surfaces.begin(), result.surfaces.end(), [](const NonplanarSurface& s) {
+      return s.verdict != SurfaceVerdict::Rejected;
+    });
+    std::vector<HeadCollision> collisions;
+    if (printer_ && any_printed) {
+      report_progress(progress, {"head review", 0.85, -1});
+      HeadCheckOptions options = head_check_options(config_);
+      options.save_volume_bt = save_volume_bt_;
+      collisions = check_head_collisions(result.toolpaths, *printer_, options);
+    }
+    if (round == 0) first_collisions = collisions;
+    const bool surfaces_hit = std::any_of(collisions.begin(), collisions.end(),
+                                          [](const HeadCollision& c) { return c.surface_id >= 0; });
+    if (!surfaces_hit || round > kHeadReviewRounds) {
+      result.head_collisions = first_collisions;
+      result.head_review_rounds = round;
+      if (surfaces_hit) result.notes.push_back("printhead: collisions remain after the head review: " + describe(collisions.front()));
+      for (NonplanarSurface& s : result.surfaces) s.facets = {};
+      result.slicing_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      return result;
+    }
+    if (round == kHeadReviewRounds) {
+      // Still colliding after clipping: give those surfaces up entirely.
+      for (const HeadCollision& c : collisions) {
+        for (const NonplanarSurface& s : result.surfaces) {
+          if (s.id == c.surface_id) cuts.by_surface[s.id] = {s.found_projection, describe(c)};
+        }
+      }
+    } else {
+      // The cut reaches a line width past each colliding nozzle position, and a sample
+      // spacing further so the positions between the samples are covered too.
+      add_head_cuts(collisions, config_.extrusion_width_mm + config_.collision_sample_spacing_mm, cuts.by_surface);
+    }
+  }
+}
+
+SliceResult Slicer::plan_once(const TriangleMesh& mesh, const ProgressCallback& progress,
+                              const HeadCuts& cuts) const {
   SliceResult result;
   const PrintConfig& c = config_;
-
-  report_progress(progress, {"place", 0.05, -1});
-  place_mesh(mesh, placement_of(c), Vec2(c.bed_size_mm[0], c.bed_size_mm[1]));
   result.part_bounds = mesh.bounds();
   check_fits_bed(result.part_bounds, c);
 
@@ -129,7 +195,7 @@ SliceResult Slicer::plan(TriangleMesh mesh, const ProgressCallback& progress) co
   });
 
   report_progress(progress, {"nonplanar", 0.3, -1});
-  const RoomPlan room = plan_nonplanar(c, mesh, result);
+  const RoomPlan room = plan_nonplanar(c, mesh, cuts.by_surface, result);
 
   report_progress(progress, {"perimeters", 0.4, -1});
   const Point seam_reference = scaled_point(result.part_bounds.max.x(), result.part_bounds.max.y() + 1000.0);
@@ -188,7 +254,6 @@ SliceResult Slicer::plan(TriangleMesh mesh, const ProgressCallback& progress) co
       layer_paths.insert(layer_paths.end(), std::make_move_iterator(paths.begin()), std::make_move_iterator(paths.end()));
     }
   }
-  for (NonplanarSurface& s : result.surfaces) s.facets = {};
 
   if (result.slice_report.open_chains_closed > 0) {
     result.notes.push_back("closed " + std::to_string(result.slice_report.open_chains_closed) +
@@ -198,7 +263,6 @@ SliceResult Slicer::plan(TriangleMesh mesh, const ProgressCallback& progress) co
     result.notes.push_back("dropped " + std::to_string(result.slice_report.open_chains_dropped) +
                            " contour piece(s) that could not be closed (mesh has holes)");
   }
-  result.slicing_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;
 }
 
@@ -239,9 +303,11 @@ void Slicer::write_gcode(SliceResult& result, const std::string& gcode_path,
 }
 
 SliceResult slice_file(const std::string& mesh_path, const PrintConfig& config,
-                       const std::string& gcode_path, const ProgressCallback& progress) {
+                       const std::string& gcode_path, const ProgressCallback& progress,
+                       const std::string& package_dir, const std::string& volume_bt_path) {
   const auto started = std::chrono::steady_clock::now();
-  Slicer slicer(config);
+  Slicer slicer(config, package_dir);
+  if (!volume_bt_path.empty()) slicer.save_printed_volume(volume_bt_path);
   report_progress(progress, {"read", 0.0, -1});
   MeshLimits limits;
   limits.max_facets = config.max_facets;

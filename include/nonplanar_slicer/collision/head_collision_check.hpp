@@ -28,6 +28,9 @@ struct HeadCollision {
   Vec3 tip_mm = Vec3::Zero();      // where the nozzle tip was
   Vec3 contact_mm = Vec3::Zero();  // a point of the material hit
   bool during_travel = false;
+  // Every colliding nozzle position of this path and link (tip_mm is the first): what the
+  // pipeline cuts out of the surface.
+  std::vector<Vec3> all_tips_mm;
 };
 
 // Walks 'layers' in print order, adding every extrusion to the printed volume, and tests every

@@ -60,16 +60,28 @@ class PrinterModel {
     Eigen::Isometry3d origin;  // parent -> joint frame, mm
     Vec3 axis = Vec3::UnitX();
     bool prismatic = false;
+    // URDF <mimic>: this joint follows 'mimic' (value = multiplier * that + offset) and is not
+    // solved for; a crossed-rod gantry needs it for the rod that moves with the head in one axis.
+    std::string mimic;
+    double mimic_multiplier = 1.0;
+    double mimic_offset_mm = 0.0;
   };
   // Pose of 'link' in the root frame for joint values 'q' (index-aligned with moving_joints_).
   Eigen::Isometry3d root_pose(const std::string& link, const Eigen::VectorXd& q) const;
   Eigen::Vector3d tip_in_bed(const Eigen::VectorXd& q) const;
+  // The value of the prismatic joint 'joint' (mm) for the solved joint values 'q'.
+  double joint_value(const Joint& joint, const Eigen::VectorXd& q) const;
+  // The linear map from the solved joint values to the tip in the bed frame: tip = offset + A q.
+  void tip_map(Eigen::Vector3d* offset, Eigen::MatrixXd* a) const;
 
   std::string name_;
   std::string root_;
   std::vector<PrinterLink> links_;
   std::map<std::string, Joint> joint_to_child_;  // child link -> the joint above it
   std::vector<std::string> moving_joints_;        // prismatic joints, in URDF order
+  // tip = tip_offset_mm_ + A q, solved once at load: q = tip_solver_ (tip - tip_offset_mm_).
+  Eigen::Vector3d tip_offset_mm_ = Eigen::Vector3d::Zero();
+  Eigen::MatrixXd tip_solver_;
 };
 
 }  // namespace nps

@@ -16,7 +16,8 @@ using OptionMember = std::variant<double PrintConfig::*, int PrintConfig::*, lon
                                   bool PrintConfig::*, std::string PrintConfig::*,
                                   std::array<double, 2> PrintConfig::*,
                                   std::array<double, 3> PrintConfig::*,
-                                  InfillPattern PrintConfig::*, SeamPosition PrintConfig::*>;
+                                  InfillPattern PrintConfig::*, SeamPosition PrintConfig::*,
+                                  CollisionModel PrintConfig::*>;
 
 struct OptionSpec {
   const char* key;
@@ -32,6 +33,8 @@ template <>
 const std::vector<std::string>& enum_names<InfillPattern>();
 template <>
 const std::vector<std::string>& enum_names<SeamPosition>();
+template <>
+const std::vector<std::string>& enum_names<CollisionModel>();
 
 // All options in the order a profile lists them.
 const std::vector<OptionSpec>& option_table();

@@ -9,6 +9,9 @@ namespace nps {
 
 enum class InfillPattern { Rectilinear, Grid, Concentric };
 enum class SeamPosition { Nearest, Aligned, Rear };
+// Which printhead model judges the nonplanar surfaces: the thesis's cone (2D, per layer), the
+// URDF head in FCL against an OctoMap of the printed volume, or both (the cone first).
+enum class CollisionModel { Cone, Urdf, Both };
 
 // Flat on purpose: the YAML keys are these member names, so profiles, --set and the ROS
 // service all speak the same words. Stages take narrower option structs built from this.
@@ -103,6 +106,16 @@ struct PrintConfig {
   // 45 deg up to 7.5 mm.
   double printhead_cone_angle_deg = 8.0;
   double printhead_cone_height_mm = 50.0;
+  // Cone by default for now: the URDF check is correct but several times slower than slicing
+  // (bench/); the Ultimaker 2 profile turns it on.
+  CollisionModel collision_model = CollisionModel::Cone;
+  // The printer's URDF (relative to the package or absolute); needed by the urdf model. The
+  // default is the generic printer's slim head.
+  std::string printhead_urdf = "urdf/e3d_slim.urdf";
+  double collision_voxel_mm = 0.25;          // OctoMap resolution of the printed volume
+  double collision_sample_spacing_mm = 0.5;  // nozzle positions checked along each path
+  // The tip touches what it prints: material this close to it is no collision.
+  double collision_tip_clearance_mm = 0.3;
 
   // Placement of the part
   double scale = 1.0;

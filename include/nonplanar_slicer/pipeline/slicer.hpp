@@ -1,9 +1,12 @@
 // The slicing pipeline: the one place that knows the order of the stages.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "nonplanar_slicer/collision/head_collision_check.hpp"
+#include "nonplanar_slicer/collision/printer_model.hpp"
 #include "nonplanar_slicer/common/progress.hpp"
 #include "nonplanar_slicer/config/print_config.hpp"
 #include "nonplanar_slicer/gcode/gcode_generator.hpp"
@@ -25,6 +28,7 @@ enum class SliceStep {
   Classify,     // top / bottom / internal solid / sparse
   Fill,         // infill and skins per surface type
   Order,        // print order, seams, simplification; nonplanar shells projected
+  HeadReview,   // the URDF head against the printed volume; cut surfaces go back to Nonplanar
   Gcode,        // moves, retractions, estimates
 };
 
@@ -36,18 +40,29 @@ struct SliceResult {
   std::vector<ExPolygons> slices;  // per layer, planar part only, for tests and markers
   std::vector<NonplanarSurface> surfaces;  // every candidate with its verdict (facets dropped)
   std::vector<LayerToolpaths> toolpaths;
+  // What the URDF head hit in the first review (the surfaces' reasons tell what was done).
+  std::vector<HeadCollision> head_collisions;
+  int head_review_rounds = 0;  // planning rounds the head review asked for
   GcodeStats gcode;
   double slicing_time_s = 0.0;
   std::vector<std::string> notes;  // what the user should know (repairs, ...)
 };
 
+// Where the package's files (config/, urdf/) are: $NPS_SHARE_DIR, else the source tree built.
+std::string default_package_dir();
+
 class Slicer {
  public:
-  // Validates 'config' (InputError when it is impossible).
-  explicit Slicer(PrintConfig config);
+  // Validates 'config' and loads its printhead URDF when the collision model needs it
+  // (InputError when either is impossible). Relative URDF paths are taken from 'package_dir'.
+  explicit Slicer(PrintConfig config, const std::string& package_dir = default_package_dir());
 
-  // Places 'mesh' and plans its toolpaths (all stages but G-code).
+  // Places 'mesh' and plans its toolpaths (all stages but G-code). When the URDF head finds a
+  // collision, the surfaces it touches are cut and planning runs again.
   SliceResult plan(TriangleMesh mesh, const ProgressCallback& progress = {}) const;
+
+  // Writes the printed volume of the head review to 'path' (.bt, for octovis) on each plan.
+  void save_printed_volume(const std::string& path) { save_volume_bt_ = path; }
 
   // Writes the G-code of 'result' to 'gcode_path' (through a temporary file, renamed at the
   // end, so no half-written file is left behind) and fills result.gcode.
@@ -60,12 +75,21 @@ class Slicer {
   const PrintConfig& config() const { return config_; }
 
  private:
+  struct HeadCuts;
+  SliceResult plan_once(const TriangleMesh& mesh, const ProgressCallback& progress,
+                        const HeadCuts& cuts) const;
+
   PrintConfig config_;
+  std::shared_ptr<const PrinterModel> printer_;  // null when the cone alone judges
+  std::string save_volume_bt_;
 };
 
 // Reads 'mesh_path', slices it with 'config' and writes 'gcode_path': what the CLI and the
 // ROS node do. InputError for bad input; nothing is written then.
+// 'volume_bt_path', when set, receives the printed volume of the head review (octovis).
 SliceResult slice_file(const std::string& mesh_path, const PrintConfig& config,
-                       const std::string& gcode_path, const ProgressCallback& progress = {});
+                       const std::string& gcode_path, const ProgressCallback& progress = {},
+                       const std::string& package_dir = default_package_dir(),
+                       const std::string& volume_bt_path = "");
 
 }  // namespace nps

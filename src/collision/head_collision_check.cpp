@@ -1,0 +1,505 @@
+// The URDF printhead against the printed volume, along nonplanar paths and the travels into them.
+#include "nonplanar_slicer/collision/head_collision_check.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/geometry/octree/octree.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/collision_object.h>
+
+#include "nonplanar_slicer/collision/fcl_geometry.hpp"
+#include "nonplanar_slicer/collision/printed_volume.hpp"
+#include "nonplanar_slicer/common/error.hpp"
+
+namespace nps {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// The tip never goes below the lowest nonplanar point; beads whose top is this much lower
+// still enter the volume, for rounding and for the voxels a bead reaches past its top.
+constexpr double kFloorMarginMm = 1.0;
+// Travels the G-code makes straight (PrintConfig's default retract_before_travel_mm); longer
+// ones rise vertically, cross, and come down.
+constexpr double kStraightTravelMaxMm = 2.0;
+// A lifted travel stays this far above higher material it crosses (as the G-code does).
+constexpr double kTravelClearanceMm = 0.2;
+constexpr double kTravelNozzleRadiusMm = 0.2;  // half the default nozzle diameter
+// Cells of the coarse height grid that culls link boxes: a head-sized lookup stays cheap.
+constexpr double kCoarseCellMm = 1.0;
+constexpr double kGridMarginMm = 2.0;
+// How far below a bead's top the printed volume's highest voxel sample lies.
+constexpr double kTopInsetMm = 1e-6;
+// The log-odds the tip zone's voxels get while the nozzle is queried: FCL skips free nodes.
+constexpr float kFreeLogOdds = -2.0f;
+
+// The highest bead top over a 2D grid of square cells. A cell counts a bead when it overlaps
+// the bead's XY bounds (pieces no longer than a cell), so every answer errs on the high side.
+class TopHeightGrid {
+ public:
+  // Covers 'min_xy'..'max_xy'; the cells start at multiples of 'cell_mm' (so cells of the
+  // voxel size are the octree's voxel columns).
+  TopHeightGrid(const Vec2& min_xy, const Vec2& max_xy, double cell_mm) : cell_(cell_mm) {
+    origin_ = (min_xy / cell_).array().floor().matrix() * cell_;
+    columns_ = std::max(1, static_cast<int>(std::ceil((max_xy.x() - origin_.x()) / cell_)));
+    rows_ = std::max(1, static_cast<int>(std::ceil((max_xy.y() - origin_.y()) / cell_)));
+    top_.assign(static_cast<std::size_t>(columns_) * rows_, -kInf);
+  }
+
+  void add(const Vec3& from, const Vec3& to, double radius_mm) {
+    const int pieces = piece_count(from, to);
+    for (int i = 0; i < pieces; ++i) {
+      const Vec3 a = from + (to - from) * (static_cast<double>(i) / pieces);
+      const Vec3 b = from + (to - from) * (static_cast<double>(i + 1) / pieces);
+      const double z = std::max(a.z(), b.z());
+      visit(a.head<2>().cwiseMin(b.head<2>()) - Vec2::Constant(radius_mm),
+            a.head<2>().cwiseMax(b.head<2>()) + Vec2::Constant(radius_mm),
+            [&](std::size_t cell) { top_[cell] = std::max(top_[cell], z); });
+    }
+    highest_ = std::max(highest_, std::max(from.z(), to.z()));
+  }
+
+  // The highest top over the cells overlapping 'min_xy'..'max_xy' (-infinity: none).
+  double max_in(const Vec2& min_xy, const Vec2& max_xy) const {
+    double result = -kInf;
+    visit(min_xy, max_xy, [&](std::size_t cell) { result = std::max(result, top_[cell]); });
+    return result;
+  }
+
+  // The highest top within 'radius_mm' of the XY segment 'from'..'to'.
+  double max_near(const Vec3& from, const Vec3& to, double radius_mm) const {
+    const int pieces = piece_count(from, to);
+    double result = -kInf;
+    for (int i = 0; i < pieces; ++i) {
+      const Vec2 a = (from + (to - from) * (static_cast<double>(i) / pieces)).head<2>();
+      const Vec2 b = (from + (to - from) * (static_cast<double>(i + 1) / pieces)).head<2>();
+      result = std::max(result, max_in(a.cwiseMin(b) - Vec2::Constant(radius_mm),
+                                       a.cwiseMax(b) + Vec2::Constant(radius_mm)));
+    }
+    return result;
+  }
+
+  double highest() const { return highest_; }
+  double cell_mm() const { return cell_; }
+  // The cell of 'x', unclamped: callers check it with top().
+  int column(double x) const { return static_cast<int>(std::floor((x - origin_.x()) / cell_)); }
+  int row(double y) const { return static_cast<int>(std::floor((y - origin_.y()) / cell_)); }
+  Vec2 cell_min(int c, int r) const { return origin_ + Vec2(c, r) * cell_; }
+  double top(int c, int r) const {
+    if (c < 0 || r < 0 || c >= columns_ || r >= rows_) return -kInf;
+    return top_[static_cast<std::size_t>(r) * columns_ + c];
+  }
+
+ private:
+  int piece_count(const Vec3& from, const Vec3& to) const {
+    return std::max(1, static_cast<int>(std::ceil((to - from).head<2>().norm() / cell_)));
+  }
+
+  // Calls 'f(cell index)' for every cell overlapping 'min_xy'..'max_xy'.
+  template <typename Visit>
+  void visit(const Vec2& min_xy, const Vec2& max_xy, Visit f) const {
+    const int c0 = std::max(0, column(min_xy.x())), r0 = std::max(0, row(min_xy.y()));
+    const int c1 = std::min(columns_ - 1, column(max_xy.x())), r1 = std::min(rows_ - 1, row(max_xy.y()));
+    for (int r = r0; r <= r1; ++r)
+      for (int c = c0; c <= c1; ++c) f(static_cast<std::size_t>(r) * columns_ + c);
+  }
+
+  double cell_;
+  Vec2 origin_;
+  int columns_ = 1, rows_ = 1;
+  std::vector<double> top_;
+  double highest_ = -kInf;
+};
+
+// The underside of a shape relative to the nozzle tip: per square cell (tip-relative, of the
+// voxel size), the lowest Z of the shape above it (+infinity where the shape is not). Material
+// whose top stays below it cannot touch the shape, whatever FCL would answer.
+struct Underside {
+  bool valid = false;
+  Eigen::Isometry3d relative = Eigen::Isometry3d::Identity();  // shape pose minus the tip
+  Vec2 min_xy = Vec2::Zero();
+  double cell_mm = 1.0;
+  int columns = 0, rows = 0;
+  std::vector<double> lowest;
+
+  double at(int c, int r) const {
+    if (c < 0 || r < 0 || c >= columns || r >= rows) return kInf;
+    return lowest[static_cast<std::size_t>(r) * columns + c];
+  }
+};
+
+// Clips the triangle 'a, b, c' to the XY rectangle 'lo'..'hi' and returns the lowest Z of what
+// is left (+infinity: nothing). A plane's lowest point over a polygon is one of its corners.
+double lowest_over_rect(const Vec3& a, const Vec3& b, const Vec3& c, const Vec2& lo, const Vec2& hi) {
+  std::vector<Vec3> poly = {a, b, c}, next;
+  for (int side = 0; side < 4; ++side) {
+    const int axis = side / 2;
+    const double bound = side % 2 == 0 ? lo[axis] : hi[axis];
+    const double sign = side % 2 == 0 ? 1.0 : -1.0;  // inside: sign * (p - bound) >= 0
+    next.clear();
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+      const Vec3& p = poly[i];
+      const Vec3& q = poly[(i + 1) % poly.size()];
+      const double dp = sign * (p[axis] - bound), dq = sign * (q[axis] - bound);
+      if (dp >= 0.0) next.push_back(p);
+      if ((dp >= 0.0) != (dq >= 0.0)) next.push_back(p + (q - p) * (dp / (dp - dq)));
+    }
+    poly.swap(next);
+    if (poly.empty()) return kInf;
+  }
+  double lowest = kInf;
+  for (const Vec3& p : poly) lowest = std::min(lowest, p.z());
+  return lowest;
+}
+
+// The box of 'object' as it is placed: its geometry's own box turned with it. FCL's
+// computeAABB() answers a rotated cylinder with the box of its sphere (a 300 mm rod then
+// covers the whole print), which would defeat every cull.
+fcl::AABBd placed_box(const fcl::CollisionObjectd& object) {
+  const fcl::AABBd& local = object.collisionGeometry()->aabb_local;
+  const Eigen::Isometry3d& pose = object.getTransform();
+  const Vec3 centre = pose * local.center();
+  const Vec3 half = pose.linear().cwiseAbs() * (0.5 * (local.max_ - local.min_));
+  return fcl::AABBd(centre - half, centre + half);
+}
+
+// The underside of 'object' placed with the tip at the origin; meshes cell by cell, other
+// shapes as their box's bottom. Too wide a shape gets none (its lookup would cost more than
+// the coarse cull saves).
+Underside make_underside(const fcl::CollisionObjectd& object, double cell_mm) {
+  constexpr int kMaxCells = 4096;
+  Underside u;
+  const fcl::AABBd box = placed_box(object);
+  u.cell_mm = cell_mm;
+  u.min_xy = Vec2(box.min_.x(), box.min_.y());
+  u.columns = static_cast<int>(std::ceil((box.max_.x() - box.min_.x()) / cell_mm)) + 1;
+  u.rows = static_cast<int>(std::ceil((box.max_.y() - box.min_.y()) / cell_mm)) + 1;
+  if (u.columns * u.rows > kMaxCells) return u;
+  u.relative = object.getTransform();
+  const auto* mesh = dynamic_cast<const fcl::BVHModel<fcl::OBBRSSd>*>(object.collisionGeometry().get());
+  u.lowest.assign(static_cast<std::size_t>(u.columns) * u.rows, mesh ? kInf : box.min_.z());
+  if (mesh) {
+    for (int t = 0; t < mesh->num_tris; ++t) {
+      const fcl::Triangle& tri = mesh->tri_indices[t];
+      const Vec3 a = u.relative * mesh->vertices[tri[0]], b = u.relative * mesh->vertices[tri[1]],
+                 c = u.relative * mesh->vertices[tri[2]];
+      const Vec2 lo = a.head<2>().cwiseMin(b.head<2>()).cwiseMin(c.head<2>());
+      const Vec2 hi = a.head<2>().cwiseMax(b.head<2>()).cwiseMax(c.head<2>());
+      const int c0 = static_cast<int>(std::floor((lo.x() - u.min_xy.x()) / cell_mm));
+      const int c1 = static_cast<int>(std::floor((hi.x() - u.min_xy.x()) / cell_mm));
+      const int r0 = static_cast<int>(std::floor((lo.y() - u.min_xy.y()) / cell_mm));
+      const int r1 = static_cast<int>(std::floor((hi.y() - u.min_xy.y()) / cell_mm));
+      for (int r = std::max(0, r0); r <= std::min(u.rows - 1, r1); ++r) {
+        for (int cc = std::max(0, c0); cc <= std::min(u.columns - 1, c1); ++cc) {
+          const Vec2 cell_lo = u.min_xy + Vec2(cc, r) * cell_mm;
+          double& low = u.lowest[static_cast<std::size_t>(r) * u.columns + cc];
+          low = std::min(low, lowest_over_rect(a, b, c, cell_lo, cell_lo + Vec2::Constant(cell_mm)));
+        }
+      }
+    }
+  }
+  u.valid = true;
+  return u;
+}
+
+// The square column 'lo'..'lo' + 'side' comes within 'radius' of the tip horizontally.
+bool column_within(const Vec2& lo, double side, const Vec3& tip, double radius) {
+  const Vec2 nearest = tip.head<2>().cwiseMax(lo).cwiseMin(lo + Vec2::Constant(side));
+  return (nearest - tip.head<2>()).norm() <= radius;
+}
+
+// One collision shape of a link, as an FCL object placed anew at each nozzle position.
+struct ShapeObject {
+  std::size_t link = 0;
+  Eigen::Isometry3d origin;  // in the link frame
+  std::unique_ptr<fcl::CollisionObjectd> object;
+  bool reaches_tip_zone = false;  // only such shapes need the tip zone set aside
+  Underside underside;
+};
+
+struct TipSample {
+  Vec3 tip;
+  bool during_travel = false;
+};
+
+// Nozzle positions every 'spacing' along the polyline 'points', the last point included.
+void sample_polyline(const std::vector<Vec3>& points, double spacing, bool during_travel,
+                     std::vector<TipSample>& out) {
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+    const Vec3 d = points[i + 1] - points[i];
+    const int n = std::max(1, static_cast<int>(std::ceil(d.norm() / spacing)));
+    for (int k = 0; k < n; ++k) out.push_back({points[i] + d * (static_cast<double>(k) / n), during_travel});
+  }
+  if (!points.empty()) out.push_back({points.back(), during_travel});
+}
+
+// The lowest point of any nonplanar path (+infinity: none).
+double lowest_nonplanar_z(const std::vector<LayerToolpaths>& layers) {
+  double lowest = kInf;
+  for (const LayerToolpaths& layer : layers)
+    for (const ExtrusionPath& path : layer.paths)
+      if (path.nonplanar)
+        for (const Vec3& p : path.points) lowest = std::min(lowest, p.z());
+  return lowest;
+}
+
+// The walk through the print: the volume, its bounds and height grids, and the head's objects.
+class HeadCheck {
+ public:
+  HeadCheck(const std::vector<LayerToolpaths>& layers, const PrinterModel& printer, const HeadCheckOptions& options)
+      : printer_(printer),
+        options_(options),
+        volume_(options.voxel_mm),
+        coarse_(grid_covering(layers, kCoarseCellMm)),
+        fine_(grid_covering(layers, options.voxel_mm)) {
+    const std::vector<PrinterLink>& links = printer.links();
+    // Shapes follow the tip rigidly on a Cartesian printer: look at them once, tip at 0.
+    const std::vector<Eigen::Isometry3d> poses = printer.link_poses(Vec3::Zero());
+    for (std::size_t l = 0; l < links.size(); ++l) {
+      for (const CollisionShape& shape : links[l].shapes) {
+        ShapeObject s;
+        s.link = l;
+        s.origin = shape.origin;
+        s.object = std::make_unique<fcl::CollisionObjectd>(to_fcl_geometry(shape));
+        s.object->setTransform(poses[l] * shape.origin);
+        const fcl::AABBd box = placed_box(*s.object);
+        const double dx = std::max({box.min_.x(), -box.max_.x(), 0.0});
+        const double dy = std::max({box.min_.y(), -box.max_.y(), 0.0});
+        s.reaches_tip_zone = box.min_.z() <= options.tip_clearance_height_mm &&
+                             std::hypot(dx, dy) <= options.tip_clearance_radius_mm;
+        s.underside = make_underside(*s.object, options.voxel_mm);
+        shapes_.push_back(std::move(s));
+      }
+    }
+    // Shapes that stay clear of the tip zone first: they answer without contact lists, and a
+    // position that collides needs only one colliding shape.
+    std::stable_sort(shapes_.begin(), shapes_.end(), [](const ShapeObject& a, const ShapeObject& b) {
+      return !a.reaches_tip_zone && b.reaches_tip_zone;
+    });
+  }
+
+  void add_path(const ExtrusionPath& path, const LayerToolpaths& layer, double floor_z) {
+    const double height = path.height_mm > 0.0 ? path.height_mm : layer.height_mm;
+    // Voxels reach up to one voxel past the bead's sides: the grids count that in.
+    const double reach = 0.5 * path.width_mm + options_.voxel_mm;
+    for (std::size_t i = 0; i + 1 < path.points.size(); ++i) {
+      const Vec3& a = path.points[i];
+      const Vec3& b = path.points[i + 1];
+      // Material entirely below the floor can never reach the head: keep it out of the tree.
+      if (std::max(a.z(), b.z()) < floor_z) continue;
+      volume_.add_extrusion(a, b, path.width_mm, height);
+      coarse_.add(a, b, reach);
+      fine_.add(a, b, reach);
+      material_.extend(a.cwiseMin(b) - Vec3(reach, reach, height + options_.voxel_mm));
+      material_.extend(a.cwiseMax(b) + Vec3(reach, reach, options_.voxel_mm));
+    }
+  }
+
+  // The way the G-code travels from 'from' to the start 'to' of a path of a layer at 'layer_z'.
+  std::vector<Vec3> travel_legs(const Vec3& from, const Vec3& to, double layer_z) const {
+    if ((to - from).norm() <= kStraightTravelMaxMm) return {from, to};
+    double cruise = std::max(to.z(), layer_z);
+    const double highest = fine_.max_near(from, to, kTravelNozzleRadiusMm);
+    if (highest > std::max(cruise, from.z())) cruise = highest + kTravelClearanceMm;
+    const double safe = std::max(from.z(), cruise);
+    return {from, Vec3(from.x(), from.y(), safe), Vec3(to.x(), to.y(), safe), to};
+  }
+
+  // Tests 'samples' against the volume as it is now; appends at most one collision per link.
+  void check(const std::vector<TipSample>& samples, const ExtrusionPath& path, const LayerToolpaths& layer,
+             std::vector<HeadCollision>& out) {
+    if (volume_.empty() || samples.empty()) return;  // FCL must not see an empty tree
+    tree_ = volume_.tree();  // inner nodes up to date before FCL walks them
+    if (!octree_) octree_ = std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::OcTreed>(tree_));
+    std::vector<int> hit_of_link(printer_.links().size(), -1);  // index into 'out'
+    for (const TipSample& sample : samples) {
+      // Nothing printed reaches up to the tip: no link can touch it.
+      if (coarse_.highest() + options_.voxel_mm < sample.tip.z()) continue;
+      const std::vector<Eigen::Isometry3d> poses = printer_.link_poses(sample.tip);
+      for (ShapeObject& s : shapes_) {
+        Vec3 contact;
+        if (!collides(s, poses[s.link], sample.tip, contact)) continue;
+        int& hit = hit_of_link[s.link];
+        if (hit >= 0) {
+          std::vector<Vec3>& tips = out[hit].all_tips_mm;
+          if (tips.back() != sample.tip) tips.push_back(sample.tip);
+          break;  // one colliding link marks the position; the others need not be asked
+        }
+        HeadCollision c;
+        c.surface_id = path.surface_id;
+        c.layer = layer.index;
+        c.link = printer_.links()[s.link].name;
+        c.tip_mm = sample.tip;
+        c.contact_mm = contact;
+        c.during_travel = sample.during_travel;
+        c.all_tips_mm.push_back(sample.tip);
+        hit = static_cast<int>(out.size());
+        out.push_back(std::move(c));
+        break;
+      }
+    }
+  }
+
+  PrintedVolume& volume() { return volume_; }
+ private:
+  static TopHeightGrid grid_covering(const std::vector<LayerToolpaths>& layers, double cell_mm) {
+    BoundingBox3 box;
+    for (const LayerToolpaths& layer : layers)
+      for (const ExtrusionPath& path : layer.paths)
+        for (const Vec3& p : path.points) box.extend(p);
+    if (box.empty()) return TopHeightGrid(Vec2::Zero(), Vec2::Zero(), cell_mm);
+    return TopHeightGrid(box.min.head<2>() - Vec2::Constant(kGridMarginMm),
+                         box.max.head<2>() + Vec2::Constant(kGridMarginMm), cell_mm);
+  }
+
+  // True when shape 's' of a link at 'link_pose' touches material outside the tip zone of
+  // 'tip'; 'contact' is then a point of that material.
+  bool collides(ShapeObject& s, const Eigen::Isometry3d& link_pose, const Vec3& tip, Vec3& contact) {
+    const Eigen::Isometry3d pose = link_pose * s.origin;
+    s.object->setTransform(pose);
+    const fcl::AABBd box = placed_box(*s.object);
+    // The octree's own box is its whole key space, so cull by the material's bounds and by the
+    // highest bead top under the shape's box first.
+    for (int k = 0; k < 3; ++k) {
+      if (box.max_[k] < material_.min[k] || box.min_[k] > material_.max[k]) return false;
+    }
+    const double voxel = options_.voxel_mm;
+    if (coarse_.max_in(Vec2(box.min_.x(), box.min_.y()), Vec2(box.max_.x(), box.max_.y())) + voxel < box.min_.z())
+      return false;
+    if (below_underside(s, pose, tip)) return false;
+
+    fcl::CollisionRequestd request(1, true);
+    fcl::CollisionResultd result;
+    if (s.reaches_tip_zone) free_tip_zone(tip);
+    fcl::collide(s.object.get(), octree_.get(), request, result);
+    if (s.reaches_tip_zone) restore_tip_zone();
+    if (!result.isCollision()) return false;
+    contact = result.getContact(0).pos;
+    return true;
+  }
+
+  // True when, column by column under the shape, the material stays below the shape's
+  // underside, or (in the tip zone) no higher than the tip clearance: then FCL need not look.
+  bool below_underside(const ShapeObject& s, const Eigen::Isometry3d& pose, const Vec3& tip) const {
+    const Underside& u = s.underside;
+    if (!u.valid) return false;
+    // Only a pure translation with the tip keeps the underside valid.
+    if ((pose.linear() - u.relative.linear()).norm() > 1e-9 ||
+        (pose.translation() - tip - u.relative.translation()).norm() > 1e-9)
+      return false;
+    const double voxel = options_.voxel_mm;
+    const double zone_radius = options_.tip_clearance_radius_mm;
+    const double zone_top = tip.z() + options_.tip_clearance_height_mm;
+    const Vec2 lo = tip.head<2>() + u.min_xy, hi = lo + Vec2(u.columns, u.rows) * u.cell_mm;
+    for (int r = fine_.row(lo.y()); r <= fine_.row(hi.y()); ++r) {
+      for (int c = fine_.column(lo.x()); c <= fine_.column(hi.x()); ++c) {
+        const double top = fine_.top(c, r);
+        if (top == -kInf) continue;
+        // The underside over this column: the shape's cells it overlaps (tip-relative).
+        const Vec2 cell_lo = fine_.cell_min(c, r) - tip.head<2>() - u.min_xy;
+        const int uc = static_cast<int>(std::floor(cell_lo.x() / u.cell_mm));
+        const int ur = static_cast<int>(std::floor(cell_lo.y() / u.cell_mm));
+        const double underside = tip.z() + std::min({u.at(uc, ur), u.at(uc + 1, ur), u.at(uc, ur + 1),
+                                                     u.at(uc + 1, ur + 1)});
+        // The voxel holding the bead's top ends at the next voxel boundary above it.
+        if ((std::floor((top - kTopInsetMm) / voxel) + 1.0) * voxel <= underside) continue;
+        if (top <= zone_top && column_within(fine_.cell_min(c, r), voxel, tip, zone_radius)) continue;
+        return false;
+      }
+    }
+    return true;
+  }
+
+  // Marks free, for one query, the occupied voxels the nozzle may touch in the tip zone: in a
+  // column within the zone radius, and with their bottom no higher than the zone's top.
+  void free_tip_zone(const Vec3& tip) {
+    freed_.clear();
+    const double voxel = options_.voxel_mm;
+    const double radius = options_.tip_clearance_radius_mm;
+    // The volume owns the tree (not const); every change is undone by restore_tip_zone().
+    octomap::OcTree& tree = const_cast<octomap::OcTree&>(*tree_);
+    const int reach = static_cast<int>(std::ceil(radius / voxel)) + 1;
+    const double zone_top = tip.z() + options_.tip_clearance_height_mm;
+    for (double z = tip.z() - voxel; z < zone_top + voxel; z += voxel) {
+      for (int dy = -reach; dy <= reach; ++dy) {
+        for (int dx = -reach; dx <= reach; ++dx) {
+          octomap::OcTreeKey key;
+          if (!tree.coordToKeyChecked(tip.x() + dx * voxel, tip.y() + dy * voxel, z, key)) continue;
+          const octomap::point3d centre = tree.keyToCoord(key);
+          if (centre.z() - 0.5 * voxel > zone_top) continue;
+          if (!column_within(Vec2(centre.x() - 0.5 * voxel, centre.y() - 0.5 * voxel), voxel, tip, radius)) continue;
+          const octomap::OcTreeNode* node = tree.search(key);
+          if (node == nullptr || !tree.isNodeOccupied(node)) continue;
+          freed_.push_back({key, node->getLogOdds()});
+          tree.setNodeValue(key, kFreeLogOdds, /*lazy_eval=*/false);  // ancestors follow
+        }
+      }
+    }
+  }
+
+  void restore_tip_zone() {
+    octomap::OcTree& tree = const_cast<octomap::OcTree&>(*tree_);
+    for (auto it = freed_.rbegin(); it != freed_.rend(); ++it) tree.setNodeValue(it->first, it->second, false);
+    freed_.clear();
+  }
+
+  const PrinterModel& printer_;
+  const HeadCheckOptions& options_;
+  PrintedVolume volume_;
+  TopHeightGrid coarse_;  // culls link boxes
+  TopHeightGrid fine_;    // voxel columns: undersides, travel heights
+  BoundingBox3 material_;  // of the voxels in the volume
+  std::vector<ShapeObject> shapes_;
+  std::shared_ptr<const octomap::OcTree> tree_;
+  std::unique_ptr<fcl::CollisionObjectd> octree_;
+  std::vector<std::pair<octomap::OcTreeKey, float>> freed_;
+};
+
+}  // namespace
+
+std::vector<HeadCollision> check_head_collisions(const std::vector<LayerToolpaths>& layers,
+                                                 const PrinterModel& printer,
+                                                 const HeadCheckOptions& options) {
+  if (!(options.sample_spacing_mm > 0.0)) {
+    throw InputError("head check sample spacing " + std::to_string(options.sample_spacing_mm) +
+                     " mm: must be positive");
+  }
+  std::vector<HeadCollision> collisions;
+  const double lowest = lowest_nonplanar_z(layers);
+  const bool save = !options.save_volume_bt.empty();
+  if (lowest == kInf && !save) return collisions;  // no nonplanar path: nothing to check
+  // A saved volume shows the whole print; the check alone needs only what can reach the head.
+  const double floor_z = save ? -kInf : lowest - kFloorMarginMm;
+
+  HeadCheck check(layers, printer, options);
+  Vec3 position = Vec3::Zero();
+  bool position_known = false;
+  std::vector<TipSample> samples;
+  for (const LayerToolpaths& layer : layers) {
+    // The layer change lifts the head to the layer before the first travel.
+    if (position_known) position.z() = std::max(position.z(), layer.z_mm);
+    for (const ExtrusionPath& path : layer.paths) {
+      if (path.points.size() < 2) continue;  // the G-code prints nothing for it
+      if (path.nonplanar) {
+        samples.clear();
+        if (options.check_travel && position_known) {
+          sample_polyline(check.travel_legs(position, path.points.front(), layer.z_mm),
+                          options.sample_spacing_mm, true, samples);
+        }
+        sample_polyline(path.points, options.sample_spacing_mm, false, samples);
+        // Every sample against the volume before the path: its own beads come after.
+        check.check(samples, path, layer, collisions);
+      }
+      check.add_path(path, layer, floor_z);
+      position = path.points.back();
+      position_known = true;
+    }
+  }
+  if (save) check.volume().save_bt(options.save_volume_bt);
+  return collisions;
+}
+
+}  // namespace nps
