@@ -33,8 +33,6 @@ constexpr double kCoarseCellMm = 1.0;
 constexpr double kGridMarginMm = 2.0;
 // How far below a bead's top the printed volume's highest voxel sample lies.
 constexpr double kTopInsetMm = 1e-6;
-// The log-odds the tip zone's voxels get while the nozzle is queried: FCL skips free nodes.
-constexpr float kFreeLogOdds = -2.0f;
 
 // The highest bead top over a 2D grid of square cells. A cell counts a bead when it overlaps
 // the bead's XY bounds (pieces no longer than a cell), so every answer errs on the high side.
@@ -413,16 +411,15 @@ class HeadCheck {
     return true;
   }
 
-  // Marks free, for one query, the occupied voxels the nozzle may touch in the tip zone: in a
+  // Hides, for one query, the occupied voxels the nozzle may touch in the tip zone: in a
   // column within the zone radius, and with their bottom no higher than the zone's top.
   void free_tip_zone(const Vec3& tip) {
-    freed_.clear();
     const double voxel = options_.voxel_mm;
     const double radius = options_.tip_clearance_radius_mm;
-    // The volume owns the tree (not const); every change is undone by restore_tip_zone().
-    octomap::OcTree& tree = const_cast<octomap::OcTree&>(*tree_);
+    const octomap::OcTree& tree = *tree_;
     const int reach = static_cast<int>(std::ceil(radius / voxel)) + 1;
     const double zone_top = tip.z() + options_.tip_clearance_height_mm;
+    std::vector<octomap::OcTreeKey> keys;
     for (double z = tip.z() - voxel; z < zone_top + voxel; z += voxel) {
       for (int dy = -reach; dy <= reach; ++dy) {
         for (int dx = -reach; dx <= reach; ++dx) {
@@ -431,20 +428,14 @@ class HeadCheck {
           const octomap::point3d centre = tree.keyToCoord(key);
           if (centre.z() - 0.5 * voxel > zone_top) continue;
           if (!column_within(Vec2(centre.x() - 0.5 * voxel, centre.y() - 0.5 * voxel), voxel, tip, radius)) continue;
-          const octomap::OcTreeNode* node = tree.search(key);
-          if (node == nullptr || !tree.isNodeOccupied(node)) continue;
-          freed_.push_back({key, node->getLogOdds()});
-          tree.setNodeValue(key, kFreeLogOdds, /*lazy_eval=*/false);  // ancestors follow
+          keys.push_back(key);
         }
       }
     }
+    volume_.hide(keys);
   }
 
-  void restore_tip_zone() {
-    octomap::OcTree& tree = const_cast<octomap::OcTree&>(*tree_);
-    for (auto it = freed_.rbegin(); it != freed_.rend(); ++it) tree.setNodeValue(it->first, it->second, false);
-    freed_.clear();
-  }
+  void restore_tip_zone() { volume_.show_hidden(); }
 
   const PrinterModel& printer_;
   const HeadCheckOptions& options_;
@@ -455,7 +446,6 @@ class HeadCheck {
   std::vector<ShapeObject> shapes_;
   std::shared_ptr<const octomap::OcTree> tree_;
   std::unique_ptr<fcl::CollisionObjectd> octree_;
-  std::vector<std::pair<octomap::OcTreeKey, float>> freed_;
 };
 
 }  // namespace

@@ -91,4 +91,20 @@ void PrintedVolume::save_bt(const std::string& path) {
   }
 }
 
+void PrintedVolume::hide(const std::vector<octomap::OcTreeKey>& keys) {
+  // Far below the occupancy threshold: FCL skips the node.
+  constexpr float kFreeLogOdds = -4.0f;
+  for (const octomap::OcTreeKey& key : keys) {
+    const octomap::OcTreeNode* node = tree_->search(key);
+    if (node == nullptr || !tree_->isNodeOccupied(node)) continue;
+    hidden_.emplace_back(key, node->getLogOdds());
+    tree_->setNodeValue(key, kFreeLogOdds, /*lazy_eval=*/false);
+  }
+}
+
+void PrintedVolume::show_hidden() {
+  for (auto it = hidden_.rbegin(); it != hidden_.rend(); ++it) tree_->setNodeValue(it->first, it->second, false);
+  hidden_.clear();
+}
+
 }  // namespace nps

@@ -3,6 +3,8 @@
 
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <octomap/OcTree.h>
 
@@ -26,6 +28,11 @@ class PrintedVolume {
   // The tree, with inner nodes brought up to date (FCL reads them).
   std::shared_ptr<const octomap::OcTree> tree();
 
+  // Hides the occupied voxels among 'keys' from queries until show_hidden() (the nozzle's own
+  // tip zone during one query); inner nodes follow at once.
+  void hide(const std::vector<octomap::OcTreeKey>& keys);
+  void show_hidden();
+
   // Writes the tree as a binary .bt file octovis can show; InputError when it cannot.
   void save_bt(const std::string& path);
 
@@ -34,6 +41,7 @@ class PrintedVolume {
   std::shared_ptr<octomap::OcTree> tree_;
   std::size_t occupied_voxels_ = 0;
   bool dirty_ = false;
+  std::vector<std::pair<octomap::OcTreeKey, float>> hidden_;  // key and its log-odds
 };
 
 }  // namespace nps
