@@ -59,6 +59,35 @@ double point_segment_distance2(const Point& p, const Point& a, const Point& b) {
   return ex * ex + ey * ey;
 }
 
+// Iterative Douglas-Peucker over 'n' points: which to keep so every dropped point lies within
+// sqrt(tolerance2) of the kept path. 'distance2(i, a, b)' is point i's squared distance to the
+// segment from point a to point b.
+template <typename Distance2>
+std::vector<bool> douglas_peucker(std::size_t n, double tolerance2, Distance2 distance2) {
+  std::vector<bool> keep(n, false);
+  keep.front() = keep.back() = true;
+  std::vector<std::pair<std::size_t, std::size_t>> stack{{0, n - 1}};
+  while (!stack.empty()) {
+    const auto [first, last] = stack.back();
+    stack.pop_back();
+    double worst = -1.0;
+    std::size_t worst_index = first;
+    for (std::size_t i = first + 1; i < last; ++i) {
+      const double d = distance2(i, first, last);
+      if (d > worst) {
+        worst = d;
+        worst_index = i;
+      }
+    }
+    if (worst > tolerance2) {
+      keep[worst_index] = true;
+      stack.emplace_back(first, worst_index);
+      stack.emplace_back(worst_index, last);
+    }
+  }
+  return keep;
+}
+
 }  // namespace
 
 Polygons to_polygons(const ExPolygon& expolygon) {
@@ -192,29 +221,10 @@ Polygon convex_hull(Polygon points) {
 
 Polyline simplify_polyline(const Polyline& polyline, coord_t tolerance) {
   if (polyline.size() < 3) return polyline;
-  // Iterative Douglas-Peucker: keep[i] marks points that survive.
-  std::vector<bool> keep(polyline.size(), false);
-  keep.front() = keep.back() = true;
   const double tolerance2 = static_cast<double>(tolerance) * static_cast<double>(tolerance);
-  std::vector<std::pair<std::size_t, std::size_t>> stack{{0, polyline.size() - 1}};
-  while (!stack.empty()) {
-    const auto [first, last] = stack.back();
-    stack.pop_back();
-    double worst = -1.0;
-    std::size_t worst_index = first;
-    for (std::size_t i = first + 1; i < last; ++i) {
-      const double d = point_segment_distance2(polyline[i], polyline[first], polyline[last]);
-      if (d > worst) {
-        worst = d;
-        worst_index = i;
-      }
-    }
-    if (worst > tolerance2) {
-      keep[worst_index] = true;
-      stack.emplace_back(first, worst_index);
-      stack.emplace_back(worst_index, last);
-    }
-  }
+  const std::vector<bool> keep = douglas_peucker(polyline.size(), tolerance2, [&](std::size_t i, std::size_t a, std::size_t b) {
+    return point_segment_distance2(polyline[i], polyline[a], polyline[b]);
+  });
   Polyline out;
   for (std::size_t i = 0; i < polyline.size(); ++i) {
     if (keep[i]) out.push_back(polyline[i]);
@@ -249,31 +259,13 @@ Polygon simplify_polygon(const Polygon& polygon, coord_t tolerance) {
 
 std::vector<Vec3> simplify_path_3d(const std::vector<Vec3>& path, double tolerance_mm) {
   if (path.size() < 3) return path;
-  std::vector<bool> keep(path.size(), false);
-  keep.front() = keep.back() = true;
-  const double tolerance2 = tolerance_mm * tolerance_mm;
-  std::vector<std::pair<std::size_t, std::size_t>> stack{{0, path.size() - 1}};
-  while (!stack.empty()) {
-    const auto [first, last] = stack.back();
-    stack.pop_back();
-    const Vec3 a = path[first], d = path[last] - a;
-    const double len2 = d.squaredNorm();
-    double worst = -1.0;
-    std::size_t worst_index = first;
-    for (std::size_t i = first + 1; i < last; ++i) {
-      const double t = len2 > 0.0 ? std::clamp((path[i] - a).dot(d) / len2, 0.0, 1.0) : 0.0;
-      const double e = (path[i] - (a + t * d)).squaredNorm();
-      if (e > worst) {
-        worst = e;
-        worst_index = i;
-      }
-    }
-    if (worst > tolerance2) {
-      keep[worst_index] = true;
-      stack.emplace_back(first, worst_index);
-      stack.emplace_back(worst_index, last);
-    }
-  }
+  const std::vector<bool> keep =
+      douglas_peucker(path.size(), tolerance_mm * tolerance_mm, [&](std::size_t i, std::size_t a, std::size_t b) {
+        const Vec3 d = path[b] - path[a];
+        const double len2 = d.squaredNorm();
+        const double t = len2 > 0.0 ? std::clamp((path[i] - path[a]).dot(d) / len2, 0.0, 1.0) : 0.0;
+        return (path[i] - (path[a] + t * d)).squaredNorm();
+      });
   std::vector<Vec3> out;
   for (std::size_t i = 0; i < path.size(); ++i) {
     if (keep[i]) out.push_back(path[i]);
