@@ -13,6 +13,8 @@
 
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>
+  <depend>roscpp</depend>
+  <depend>roslib</depend>
   <depend>std_msgs</depend>
   <depend>geometry_msgs</depend>
   <depend>shape_msgs</depend>
@@ -26,4 +28,5 @@
   <depend>fcl</depend>
   <depend>octomap</depend>
   <test_depend>gtest</test_depend>
+  <test_depend>rostest</test_depend>
 </package>
