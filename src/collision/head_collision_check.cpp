@@ -33,6 +33,8 @@ constexpr double kCoarseCellMm = 1.0;
 constexpr double kGridMarginMm = 2.0;
 // How far below a bead's top the printed volume's highest voxel sample lies.
 constexpr double kTopInsetMm = 1e-6;
+// Resolution of a shape's underside grid, in cells per voxel edge.
+constexpr double kUndersideCellsPerVoxel = 4.0;
 
 // The highest bead top over a 2D grid of square cells. A cell counts a bead when it overlaps
 // the bead's XY bounds (pieces no longer than a cell), so every answer errs on the high side.
@@ -168,7 +170,7 @@ fcl::AABBd placed_box(const fcl::CollisionObjectd& object) {
 // shapes as their box's bottom. Too wide a shape gets none (its lookup would cost more than
 // the coarse cull saves).
 Underside make_underside(const fcl::CollisionObjectd& object, double cell_mm) {
-  constexpr int kMaxCells = 4096;
+  constexpr int kMaxCells = 1 << 16;
   Underside u;
   const fcl::AABBd box = placed_box(object);
   u.cell_mm = cell_mm;
@@ -268,7 +270,9 @@ class HeadCheck {
         const double dy = std::max({box.min_.y(), -box.max_.y(), 0.0});
         s.reaches_tip_zone = box.min_.z() <= options.tip_clearance_height_mm &&
                              std::hypot(dx, dy) <= options.tip_clearance_radius_mm;
-        s.underside = make_underside(*s.object, options.voxel_mm);
+        // Finer than the voxels: over a voxel column the underside is then the lowest of a few
+        // small cells, not of four voxel-sized ones, and far fewer near misses reach FCL.
+        s.underside = make_underside(*s.object, options.voxel_mm / kUndersideCellsPerVoxel);
         shapes_.push_back(std::move(s));
       }
     }
@@ -398,10 +402,16 @@ class HeadCheck {
         if (top == -kInf) continue;
         // The underside over this column: the shape's cells it overlaps (tip-relative).
         const Vec2 cell_lo = fine_.cell_min(c, r) - tip.head<2>() - u.min_xy;
-        const int uc = static_cast<int>(std::floor(cell_lo.x() / u.cell_mm));
-        const int ur = static_cast<int>(std::floor(cell_lo.y() / u.cell_mm));
-        const double underside = tip.z() + std::min({u.at(uc, ur), u.at(uc + 1, ur), u.at(uc, ur + 1),
-                                                     u.at(uc + 1, ur + 1)});
+        const Vec2 cell_hi = cell_lo + Vec2::Constant(fine_.cell_mm());
+        double lowest = kInf;
+        for (int ur = static_cast<int>(std::floor(cell_lo.y() / u.cell_mm));
+             ur <= static_cast<int>(std::floor(cell_hi.y() / u.cell_mm)); ++ur) {
+          for (int uc = static_cast<int>(std::floor(cell_lo.x() / u.cell_mm));
+               uc <= static_cast<int>(std::floor(cell_hi.x() / u.cell_mm)); ++uc) {
+            lowest = std::min(lowest, u.at(uc, ur));
+          }
+        }
+        const double underside = tip.z() + lowest;
         // The voxel holding the bead's top ends at the next voxel boundary above it.
         if ((std::floor((top - kTopInsetMm) / voxel) + 1.0) * voxel <= underside) continue;
         if (top <= zone_top && column_within(fine_.cell_min(c, r), voxel, tip, zone_radius)) continue;

@@ -102,7 +102,11 @@ RoomPlan plan_nonplanar(const PrintConfig& c, const TriangleMesh& mesh, const st
                   c.nonplanar_max_angle_deg);
     result.notes.push_back(text);
   } else if (printed == 0) {
-    result.notes.push_back("nonplanar: every candidate surface was rejected (see the report); sliced planar");
+    const bool only_flat = std::all_of(result.surfaces.begin(), result.surfaces.end(), [](const NonplanarSurface& s) {
+      return s.reason.rfind("flat", 0) == 0;
+    });
+    result.notes.push_back(only_flat ? "nonplanar: the part's upward surfaces are flat, which planar layers print exactly"
+                                     : "nonplanar: every candidate surface was rejected (see the report); sliced planar");
   }
   return make_room(mesh, result.layers, result.slices, result.surfaces, c.top_solid_layers, c.layer_height_mm,
                    c.resolution_mm);

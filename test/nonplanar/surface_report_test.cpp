@@ -96,7 +96,7 @@ TEST(NonplanarSurfaceReport, FlatTopIsRejectedAsFlatAndTheNotesSaySo) {
   ASSERT_EQ(result.surfaces.size(), 1u);
   EXPECT_EQ(result.surfaces[0].verdict, SurfaceVerdict::Rejected);
   EXPECT_EQ(result.surfaces[0].reason.rfind("flat", 0), 0u) << "reason: " << result.surfaces[0].reason;
-  EXPECT_TRUE(has_note(result, "every candidate surface was rejected")) << "notes: " << all_notes(result);
+  EXPECT_TRUE(has_note(result, "upward surfaces are flat")) << "notes: " << all_notes(result);
   EXPECT_EQ(nonplanar_path_count(result), 0u);
 }
 
