@@ -106,18 +106,21 @@ install(DIRECTORY config urdf launch models DESTINATION ${CATKIN_PACKAGE_SHARE_D
 # slicer_node: the /slice service. Only src/ros/ and include/nonplanar_slicer/ros/ see ROS.
 find_package(roscpp REQUIRED)
 find_package(roslib REQUIRED)
+find_package(tf2_ros REQUIRED)
+find_package(visualization_msgs REQUIRED)
 file(GLOB NPS_ROS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/ros/*.cpp)
 list(FILTER NPS_ROS_SOURCES EXCLUDE REGEX ".*_main\\.cpp$")
 add_library(nps_ros STATIC ${NPS_ROS_SOURCES})
 add_dependencies(nps_ros ${PROJECT_NAME}_generate_messages_cpp)
 target_include_directories(nps_ros PUBLIC ${CATKIN_DEVEL_PREFIX}/include ${roscpp_INCLUDE_DIRS}
-  ${roslib_INCLUDE_DIRS} ${catkin_INCLUDE_DIRS})
+  ${roslib_INCLUDE_DIRS} ${tf2_ros_INCLUDE_DIRS} ${visualization_msgs_INCLUDE_DIRS} ${catkin_INCLUDE_DIRS})
 target_compile_options(nps_ros PRIVATE -Wall -Wextra)
-target_link_libraries(nps_ros PUBLIC nps_core ${roscpp_LIBRARIES} ${roslib_LIBRARIES} ${catkin_LIBRARIES})
+target_link_libraries(nps_ros PUBLIC nps_core ${roscpp_LIBRARIES} ${roslib_LIBRARIES} ${tf2_ros_LIBRARIES}
+  ${catkin_LIBRARIES})
 
 add_executable(slicer_node src/ros/slicer_node_main.cpp)
 target_link_libraries(slicer_node PRIVATE nps_ros)
 set_target_properties(slicer_node PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS slicer_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-# The rostest (test/ros/slice_service.test) runs from scripts/test, after ctest.
+# The rostests (test/ros/slice_service.test, test/ros/markers.test) run from scripts/test, after ctest.
 # --- end ROS node ---

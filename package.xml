@@ -16,6 +16,8 @@
   <depend>roscpp</depend>
   <depend>roslib</depend>
   <depend>std_msgs</depend>
+  <depend>tf2_ros</depend>
+  <depend>visualization_msgs</depend>
   <depend>geometry_msgs</depend>
   <depend>shape_msgs</depend>
 

@@ -2,17 +2,22 @@
 #include "nonplanar_slicer/ros/slicer_node.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <utility>
+#include <vector>
 
+#include <geometry_msgs/TransformStamped.h>
 #include <ros/package.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include "nonplanar_slicer/common/error.hpp"
 #include "nonplanar_slicer/config/print_config.hpp"
 #include "nonplanar_slicer/io/mesh_reader.hpp"
 #include "nonplanar_slicer/pipeline/slicer.hpp"
+#include "nonplanar_slicer/ros/marker_conversion.hpp"
 #include "nonplanar_slicer/ros/msg_conversion.hpp"
 
 namespace nonplanar_slicer {
@@ -71,6 +76,11 @@ SlicerNode::SlicerNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
   private_nh_.param<std::string>("profile", default_profile_, "ultimaker2");
   private_nh_.param<std::string>("output_dir", output_dir_, "/tmp/nonplanar_slicer");
   private_nh_.param<bool>("return_gcode", return_gcode_, false);
+  private_nh_.param<std::string>("frame_id", frame_id_, "print_bed");
+  marker_pub_ = private_nh_.advertise<visualization_msgs::MarkerArray>("toolpath_markers", 1, true);
+  geometry_msgs::Pose identity;
+  identity.orientation.w = 1.0;
+  PublishTransforms(identity);
   slice_service_ = nh_.advertiseService("slice", &SlicerNode::HandleSlice, this);
   ROS_INFO("slicer_node: serving %s (profile '%s', G-code below '%s')",
            slice_service_.getService().c_str(), default_profile_.c_str(), output_dir_.c_str());
@@ -96,6 +106,42 @@ bool SlicerNode::HandleSlice(Slice::Request& request, Slice::Response& response)
   }
   if (!response.success) ROS_WARN("%s failed: %s", job_id.c_str(), response.message.c_str());
   return true;  // the reply carries the error; false would hide the message from the caller
+}
+
+void SlicerNode::PublishTransforms(const geometry_msgs::Pose& part_pose) {
+  const ros::Time now = ros::Time::now();
+  geometry_msgs::TransformStamped bed;
+  bed.header.stamp = now;
+  bed.header.frame_id = "world";
+  bed.child_frame_id = frame_id_;
+  bed.transform.rotation.w = 1.0;
+  geometry_msgs::TransformStamped part;
+  part.header.stamp = now;
+  part.header.frame_id = frame_id_;
+  part.child_frame_id = "part";
+  if (IsIdentityOrEmpty(part_pose)) {
+    part.transform.rotation.w = 1.0;
+  } else {
+    // The core keeps the part on the bed (z is ignored), so the frame does too.
+    part.transform.translation.x = part_pose.position.x;
+    part.transform.translation.y = part_pose.position.y;
+    const auto& q = part_pose.orientation;
+    const double norm = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
+    if (norm > 0.0) {
+      part.transform.rotation.x = q.x / norm;
+      part.transform.rotation.y = q.y / norm;
+      part.transform.rotation.z = q.z / norm;
+      part.transform.rotation.w = q.w / norm;
+    } else {
+      part.transform.rotation.w = 1.0;
+    }
+  }
+  tf_broadcaster_.sendTransform(std::vector<geometry_msgs::TransformStamped>{bed, part});
+}
+
+void SlicerNode::PublishMarkers(const nps::SliceResult& result) {
+  const visualization_msgs::MarkerArray markers = ToToolpathMarkers(result, frame_id_, ros::Time::now());
+  marker_pub_.publish(markers);
 }
 
 void SlicerNode::RunJob(const Slice::Request& request, const std::string& job_id,
@@ -134,6 +180,8 @@ void SlicerNode::RunJob(const Slice::Request& request, const std::string& job_id
     result.slicing_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   }
   FillSliceResponse(result, response);
+  PublishTransforms(request.mesh_pose);
+  if (!request.skip_markers) PublishMarkers(result);
   response.gcode_path = gcode_path;
   if (return_gcode_) response.gcode = ReadFile(gcode_path);
   response.message = "sliced " + (mesh_path.empty() ? std::string("the mesh") : mesh_path) +
