@@ -9,7 +9,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msgs shape_msgs)
+find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msgs shape_msgs actionlib_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(assimp REQUIRED)
@@ -23,8 +23,9 @@ find_package(urdfdom REQUIRED)
 
 add_message_files(DIRECTORY msg FILES SurfaceReport.msg)
 add_service_files(DIRECTORY srv FILES Slice.srv)
-generate_messages(DEPENDENCIES std_msgs geometry_msgs shape_msgs)
-catkin_package(CATKIN_DEPENDS message_runtime std_msgs geometry_msgs shape_msgs)
+add_action_files(DIRECTORY action FILES Slice.action)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs shape_msgs actionlib_msgs)
+catkin_package(CATKIN_DEPENDS message_runtime std_msgs geometry_msgs shape_msgs actionlib_msgs)
 
 # The core never includes ROS. Debian installs ROS headers in /usr/include, so include paths
 # cannot keep them out; this check fails the build instead when a core file names one.
@@ -103,8 +104,10 @@ install(TARGETS nps_slice RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY config urdf launch models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 # --- ROS node ---
-# slicer_node: the /slice service. Only src/ros/ and include/nonplanar_slicer/ros/ see ROS.
+# slicer_node: the /slice service and the /slice_action action. Only src/ros/ and
+# include/nonplanar_slicer/ros/ see ROS.
 find_package(roscpp REQUIRED)
+find_package(actionlib REQUIRED)
 find_package(roslib REQUIRED)
 find_package(tf2_ros REQUIRED)
 find_package(visualization_msgs REQUIRED)
@@ -113,14 +116,16 @@ list(FILTER NPS_ROS_SOURCES EXCLUDE REGEX ".*_main\\.cpp$")
 add_library(nps_ros STATIC ${NPS_ROS_SOURCES})
 add_dependencies(nps_ros ${PROJECT_NAME}_generate_messages_cpp)
 target_include_directories(nps_ros PUBLIC ${CATKIN_DEVEL_PREFIX}/include ${roscpp_INCLUDE_DIRS}
-  ${roslib_INCLUDE_DIRS} ${tf2_ros_INCLUDE_DIRS} ${visualization_msgs_INCLUDE_DIRS} ${catkin_INCLUDE_DIRS})
+  ${roslib_INCLUDE_DIRS} ${tf2_ros_INCLUDE_DIRS} ${visualization_msgs_INCLUDE_DIRS} ${actionlib_INCLUDE_DIRS}
+  ${catkin_INCLUDE_DIRS})
 target_compile_options(nps_ros PRIVATE -Wall -Wextra)
 target_link_libraries(nps_ros PUBLIC nps_core ${roscpp_LIBRARIES} ${roslib_LIBRARIES} ${tf2_ros_LIBRARIES}
-  ${catkin_LIBRARIES})
+  ${actionlib_LIBRARIES} ${catkin_LIBRARIES} Threads::Threads)
 
 add_executable(slicer_node src/ros/slicer_node_main.cpp)
 target_link_libraries(slicer_node PRIVATE nps_ros)
 set_target_properties(slicer_node PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS slicer_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-# The rostests (test/ros/slice_service.test, test/ros/markers.test) run from scripts/test, after ctest.
+# The rostests (test/ros/slice_service.test, test/ros/markers.test, test/ros/slice_action.test) run
+# from scripts/test, after ctest.
 # --- end ROS node ---

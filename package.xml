@@ -14,6 +14,8 @@
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>
   <depend>roscpp</depend>
+  <depend>actionlib</depend>
+  <depend>actionlib_msgs</depend>
   <depend>roslib</depend>
   <depend>std_msgs</depend>
   <depend>tf2_ros</depend>

@@ -1,6 +1,8 @@
-// The slicer's ROS node: reads its parameters and answers /slice with the core pipeline.
+// The slicer's ROS node: reads its parameters and answers /slice and /slice_action with the core
+// pipeline.
 #include "nonplanar_slicer/ros/slicer_node.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -49,6 +51,38 @@ bool IsBelow(const fs::path& path, const fs::path& dir) {
   return true;
 }
 
+// The service request of an action goal (the same fields).
+Slice::Request ToSliceRequest(const SliceGoal& goal) {
+  Slice::Request request;
+  request.mesh_path = goal.mesh_path;
+  request.mesh = goal.mesh;
+  request.mesh_pose = goal.mesh_pose;
+  request.profile = goal.profile;
+  request.options_yaml = goal.options_yaml;
+  request.gcode_path = goal.gcode_path;
+  request.stream_to_printer = goal.stream_to_printer;
+  request.skip_markers = goal.skip_markers;
+  request.skip_collision_check = goal.skip_collision_check;
+  return request;
+}
+
+// The action result of a service response (the same fields).
+SliceResult ToSliceResult(const Slice::Response& response) {
+  SliceResult result;
+  result.success = response.success;
+  result.message = response.message;
+  result.job_id = response.job_id;
+  result.gcode_path = response.gcode_path;
+  result.gcode = response.gcode;
+  result.layer_count = response.layer_count;
+  result.surfaces = response.surfaces;
+  result.estimated_print_time = response.estimated_print_time;
+  result.filament_used = response.filament_used;
+  result.slicing_time = response.slicing_time;
+  result.collision_count = response.collision_count;
+  return result;
+}
+
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream text;
@@ -82,18 +116,99 @@ SlicerNode::SlicerNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
   identity.orientation.w = 1.0;
   PublishTransforms(identity);
   slice_service_ = nh_.advertiseService("slice", &SlicerNode::HandleSlice, this);
-  ROS_INFO("slicer_node: serving %s (profile '%s', G-code below '%s')",
-           slice_service_.getService().c_str(), default_profile_.c_str(), output_dir_.c_str());
+  // The action's goal and cancel topics get their own queue and thread, so a cancel arrives even
+  // while the main thread is busy with a /slice call; the goals run on the server's own thread.
+  ros::NodeHandle action_nh(nh_);
+  action_nh.setCallbackQueue(&action_queue_);
+  action_server_ = std::make_unique<SliceActionServer>(
+      action_nh, "slice_action", [this](const SliceGoalConstPtr& goal) { ExecuteSliceAction(goal); },
+      false);
+  action_spinner_ = std::make_unique<ros::AsyncSpinner>(1, &action_queue_);
+  action_spinner_->start();
+  action_server_->start();
+  ROS_INFO("slicer_node: serving %s and %s (profile '%s', G-code below '%s')",
+           slice_service_.getService().c_str(), action_nh.resolveName("slice_action").c_str(),
+           default_profile_.c_str(), output_dir_.c_str());
+}
+
+SlicerNode::~SlicerNode() {
+  // Stops and joins the goal thread first (a running job sees ros::ok() false and cancels).
+  if (action_server_) action_server_->shutdown();
+  action_server_.reset();
+  if (action_spinner_) action_spinner_->stop();
 }
 
 bool SlicerNode::HandleSlice(Slice::Request& request, Slice::Response& response) {
+  RunGuardedJob(request, {}, response);
+  return true;  // the reply carries the error; false would hide the message from the caller
+}
+
+void SlicerNode::ExecuteSliceAction(const SliceGoalConstPtr& goal) {
+  SliceActionServer& server = *action_server_;
+  // Feedback at most every 50 ms, plus on each change of stage and at 100 %; the fraction never
+  // goes back (the head review may plan again).
+  constexpr auto kFeedbackPeriod = std::chrono::milliseconds(50);
+  std::string last_stage;
+  double last_fraction = 0.0;
+  auto last_sent = std::chrono::steady_clock::time_point{};
+  const nps::ProgressCallback progress = [&](const nps::Progress& p) {
+    last_fraction = std::max(last_fraction, std::min(1.0, p.fraction));
+    const auto now = std::chrono::steady_clock::now();
+    if (p.stage != last_stage || now - last_sent >= kFeedbackPeriod || p.fraction >= 1.0) {
+      SliceFeedback feedback;
+      feedback.stage = p.stage;
+      feedback.fraction = last_fraction;
+      feedback.layer = p.layer;
+      server.publishFeedback(feedback);
+      last_stage = p.stage;
+      last_sent = now;
+    }
+    return !server.isPreemptRequested() && ros::ok();
+  };
+  Slice::Response response;
+  const JobOutcome outcome = RunGuardedJob(ToSliceRequest(*goal), progress, response);
+  const SliceResult result = ToSliceResult(response);
+  switch (outcome) {
+    case JobOutcome::kSucceeded: {
+      if (last_stage != "done") {  // the mesh-message path has no "done" stage of its own
+        SliceFeedback feedback;
+        feedback.stage = "done";
+        feedback.fraction = 1.0;
+        feedback.layer = -1;
+        server.publishFeedback(feedback);
+      }
+      server.setSucceeded(result, result.message);
+      break;
+    }
+    case JobOutcome::kCancelled:
+      server.setPreempted(result, result.message);
+      break;
+    case JobOutcome::kFailed:
+      server.setAborted(result, result.message);
+      break;
+  }
+}
+
+SlicerNode::JobOutcome SlicerNode::RunGuardedJob(const Slice::Request& request,
+                                                 const nps::ProgressCallback& progress,
+                                                 Slice::Response& response) {
+  std::lock_guard<std::mutex> lock(job_mutex_);
   const std::string job_id = "job-" + std::to_string(++job_counter_);
   response.job_id = job_id;
+  JobOutcome outcome = JobOutcome::kFailed;
   try {
-    RunJob(request, job_id, response);
+    RunJob(request, job_id, progress, response);
     response.success = true;
+    outcome = JobOutcome::kSucceeded;
     ROS_INFO("%s: %s -> %s, %u layers", job_id.c_str(), response.message.c_str(),
              response.gcode_path.c_str(), response.layer_count);
+  } catch (const nps::Cancelled&) {
+    response.success = false;
+    response.message = "cancelled";
+    response.gcode_path.clear();
+    outcome = JobOutcome::kCancelled;
+    ROS_INFO("%s cancelled", job_id.c_str());
+    return outcome;
   } catch (const nps::InputError& e) {
     response.success = false;
     response.message = e.what();
@@ -105,7 +220,7 @@ bool SlicerNode::HandleSlice(Slice::Request& request, Slice::Response& response)
     response.message = "internal error: unknown exception";
   }
   if (!response.success) ROS_WARN("%s failed: %s", job_id.c_str(), response.message.c_str());
-  return true;  // the reply carries the error; false would hide the message from the caller
+  return outcome;
 }
 
 void SlicerNode::PublishTransforms(const geometry_msgs::Pose& part_pose) {
@@ -145,7 +260,7 @@ void SlicerNode::PublishMarkers(const nps::SliceResult& result) {
 }
 
 void SlicerNode::RunJob(const Slice::Request& request, const std::string& job_id,
-                       Slice::Response& response) {
+                        const nps::ProgressCallback& progress, Slice::Response& response) {
   if (request.stream_to_printer) {
     throw nps::InputError("stream_to_printer is not supported yet by slicer_node");
   }
@@ -167,16 +282,17 @@ void SlicerNode::RunJob(const Slice::Request& request, const std::string& job_id
 
   nps::SliceResult result;
   if (!mesh_path.empty()) {
-    result = nps::slice_file(mesh_path, config, gcode_path, {}, package_dir);
+    result = nps::slice_file(mesh_path, config, gcode_path, progress, package_dir);
   } else {
     const auto started = std::chrono::steady_clock::now();
     nps::Slicer slicer(config, package_dir);
     nps::MeshReport report;
+    nps::report_progress(progress, {"read", 0.0, -1});
     nps::TriangleMesh mesh = ToTriangleMesh(request.mesh, "mesh", &report);
-    result = slicer.plan(std::move(mesh));
+    result = slicer.plan(std::move(mesh), progress);
     result.mesh_report = report;
     for (const std::string& repair : report.repairs) result.notes.insert(result.notes.begin(), "mesh: " + repair);
-    slicer.write_gcode(result, gcode_path);
+    slicer.write_gcode(result, gcode_path, progress);
     result.slicing_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   }
   FillSliceResponse(result, response);

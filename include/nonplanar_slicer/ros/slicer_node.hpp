@@ -1,13 +1,20 @@
-// The slicer's ROS node: reads its parameters and answers /slice with the core pipeline.
+// The slicer's ROS node: reads its parameters and answers /slice and /slice_action with the core
+// pipeline.
 #pragma once
 
+#include <memory>
+#include <mutex>
 #include <string>
 
+#include <actionlib/server/simple_action_server.h>
 #include <geometry_msgs/Pose.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 
 #include "nonplanar_slicer/Slice.h"
+#include "nonplanar_slicer/SliceAction.h"
+#include "nonplanar_slicer/common/progress.hpp"
 #include "nonplanar_slicer/pipeline/slicer.hpp"
 
 namespace nonplanar_slicer {
@@ -19,21 +26,41 @@ namespace nonplanar_slicer {
 std::string ResolveGcodePath(const std::string& requested, const std::string& output_dir,
                              const std::string& generated_name);
 
-// Owns the node's handles and serves /slice. Requests are served one at a time, in the order
-// they arrive: the node spins a single thread, so a second call waits for the first to finish.
+// Owns the node's handles and serves the /slice service and the /slice_action action (same job,
+// plus feedback and cancellation). Jobs are queued one at a time: the service runs on the node's
+// single spinner thread, the action's goals on the action server's own thread, and both take
+// job_mutex_ for the whole job, so a job waits until the one running (from either side) ends.
+// The action server's topics (goal, cancel) are served by a spinner of their own, so a cancel is
+// heard even while a service call holds the main thread.
 class SlicerNode {
  public:
   // Reads ~profile, ~output_dir, ~return_gcode and ~frame_id from 'private_nh', advertises
-  // /slice on 'nh' and the latched ~toolpath_markers, and publishes the static transforms
-  // world -> print_bed -> part (identity until a request gives a mesh_pose).
+  // /slice and /slice_action on 'nh' and the latched ~toolpath_markers, and publishes the static
+  // transforms world -> print_bed -> part (identity until a request gives a mesh_pose).
   SlicerNode(ros::NodeHandle nh, ros::NodeHandle private_nh);
+  ~SlicerNode();
+
+  // How a job ended.
+  enum class JobOutcome { kSucceeded, kFailed, kCancelled };
 
  private:
+  using SliceActionServer = actionlib::SimpleActionServer<SliceAction>;
+
   // Answers 'request' in 'response'; bad input gives success=false and the reason, never an
   // exception.
   bool HandleSlice(Slice::Request& request, Slice::Response& response);
-  // Slices 'request' into 'response' (throws for bad input).
-  void RunJob(const Slice::Request& request, const std::string& job_id, Slice::Response& response);
+  // Runs a /slice_action goal on the action server's thread: feedback while it runs, then
+  // succeeded, aborted (bad goal: success=false and the reason) or preempted ("cancelled").
+  void ExecuteSliceAction(const SliceGoalConstPtr& goal);
+  // The one job both the service and the action run: waits for job_mutex_, numbers the job,
+  // slices 'request' into 'response' and never throws. 'progress' (may be empty) is called by the
+  // core; when it returns false the job stops, nothing is written and kCancelled is returned
+  // with success=false and message "cancelled".
+  JobOutcome RunGuardedJob(const Slice::Request& request, const nps::ProgressCallback& progress,
+                           Slice::Response& response);
+  // Slices 'request' into 'response' (throws for bad input, nps::Cancelled when cancelled).
+  void RunJob(const Slice::Request& request, const std::string& job_id,
+              const nps::ProgressCallback& progress, Slice::Response& response);
   // Publishes world -> print_bed (identity) and print_bed -> part ('part_pose').
   void PublishTransforms(const geometry_msgs::Pose& part_pose);
   // Publishes the markers of 'result' on ~toolpath_markers.
@@ -48,7 +75,11 @@ class SlicerNode {
   std::string default_profile_;
   std::string output_dir_;
   bool return_gcode_ = false;
-  unsigned long job_counter_ = 0;
+  unsigned long job_counter_ = 0;  // guarded by job_mutex_
+  std::mutex job_mutex_;            // held for the whole of a job (service or action)
+  ros::CallbackQueue action_queue_;
+  std::unique_ptr<ros::AsyncSpinner> action_spinner_;
+  std::unique_ptr<SliceActionServer> action_server_;
 };
 
 }  // namespace nonplanar_slicer
