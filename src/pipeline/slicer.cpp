@@ -114,6 +114,10 @@ RoomPlan plan_nonplanar(const PrintConfig& c, const TriangleMesh& mesh, const st
 
 }  // namespace
 
+void place_part(TriangleMesh& mesh, const PrintConfig& config) {
+  place_mesh(mesh, placement_of(config), Vec2(config.bed_size_mm[0], config.bed_size_mm[1]));
+}
+
 std::string default_package_dir() {
   if (const char* dir = std::getenv("NPS_SHARE_DIR")) return dir;
   return NPS_PACKAGE_DIR;
@@ -138,7 +142,7 @@ constexpr int kHeadReviewRounds = 3;
 SliceResult Slicer::plan(TriangleMesh mesh, const ProgressCallback& progress) const {
   const auto started = std::chrono::steady_clock::now();
   report_progress(progress, {"place", 0.05, -1});
-  place_mesh(mesh, placement_of(config_), Vec2(config_.bed_size_mm[0], config_.bed_size_mm[1]));
+  place_part(mesh, config_);
   HeadCuts cuts;
   std::vector<HeadCollision> first_collisions;
   for (int round = 0;; ++round) {

@@ -19,12 +19,7 @@ namespace {
 constexpr double kCellMm = 0.25;
 
 TriangleMesh placed(TriangleMesh mesh, const PrintConfig& c) {
-  Placement p;
-  p.scale = c.scale;
-  p.rotation_deg = Vec3(c.rotation_deg[0], c.rotation_deg[1], c.rotation_deg[2]);
-  p.translation_mm = Vec3(c.translation_mm[0], c.translation_mm[1], c.translation_mm[2]);
-  p.center_on_bed = c.center_on_bed;
-  place_mesh(mesh, p, Vec2(c.bed_size_mm[0], c.bed_size_mm[1]));
+  place_part(mesh, c);
   return mesh;
 }
 

@@ -48,6 +48,10 @@ struct SliceResult {
   std::vector<std::string> notes;  // what the user should know (repairs, ...)
 };
 
+// Places 'mesh' on the bed by the placement options of 'config' (scale, rotation, centre or
+// translation), as Slicer::plan does.
+void place_part(TriangleMesh& mesh, const PrintConfig& config);
+
 // Where the package's files (config/, urdf/) are: $NPS_SHARE_DIR, else the source tree built.
 std::string default_package_dir();
 
