@@ -180,10 +180,7 @@ class GcodeReading {
     e_total_ += filament;
     move.e_to = e_total_;
     move.feedrate_mm_s = feedrate_mm_s_;
-    move.is_extrusion = moves_axis && filament > 0.0;
-    move.is_travel = moves_axis && filament <= 0.0;
-    move.is_retract = filament < 0.0;
-    move.is_unretract = !moves_axis && filament > 0.0;
+    move.classify(moves_axis);
     move.type = type_;
     move.layer = layer_;
     move.width_mm = width_mm_;

@@ -120,10 +120,7 @@ void GcodeWriter::write_move(const Vec3& target, const std::array<bool, 3>& give
   e_total_mm_ += filament_written;
   move.e_to = e_total_mm_;
   move.feedrate_mm_s = feedrate_mm_min / 60.0;
-  move.is_extrusion = moves_axis && filament_written > 0.0;
-  move.is_travel = moves_axis && filament_written <= 0.0;
-  move.is_retract = filament_written < 0.0;
-  move.is_unretract = !moves_axis && filament_written > 0.0;
+  move.classify(moves_axis);
   move.type = type_;
   move.width_mm = width_mm_;
   move.layer = layer_;

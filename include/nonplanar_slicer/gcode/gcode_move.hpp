@@ -26,6 +26,15 @@ struct GcodeMove {
 
   double length_mm() const { return (to - from).norm(); }
   double filament_mm() const { return e_to - e_from; }
+  // Sets the is_* flags from the filament pushed and whether an axis moved: the writer and the
+  // reader must agree on what an extrusion is.
+  void classify(bool moves_axis) {
+    const double filament = filament_mm();
+    is_extrusion = moves_axis && filament > 0.0;
+    is_travel = moves_axis && filament <= 0.0;
+    is_retract = filament < 0.0;
+    is_unretract = !moves_axis && filament > 0.0;
+  }
 };
 
 }  // namespace nps
