@@ -153,30 +153,11 @@ double extruded_volume_mm3(const Slicer& slicer, SliceResult& result) {
   return result.gcode.filament_volume_mm3;
 }
 
-// At 20 % infill the planar slice prints each shallow step's top as walls with a gap beside
-// them, where the nonplanar stack prints a whole solid top shell: the nonplanar slice takes a
-// few percent more (measured 2-8 %). Gross double or missing material would show far above that.
-TEST(NonplanarTopError, SparseNonplanarSliceExtrudesWithinTenPercentOfThePlanarSlice) {
-  PrintConfig nonplanar_config, planar_config;
-  planar_config.nonplanar_layers = false;
-  const Slicer nonplanar_slicer(nonplanar_config), planar_slicer(planar_config);
-  for (const TopCase& m : top_cases()) {
-    SCOPED_TRACE(m.name);
-    SliceResult nonplanar = nonplanar_slicer.plan(m.mesh), planar = planar_slicer.plan(m.mesh);
-    const double np = extruded_volume_mm3(nonplanar_slicer, nonplanar), pl = extruded_volume_mm3(planar_slicer, planar);
-    const double difference = (np - pl) / pl;
-    std::cout << "[ measured ] " << m.name << ": extruded volume nonplanar " << np << " mm3, planar " << pl
-              << " mm3, difference " << 100.0 * difference << " % (mesh " << m.mesh.volume() << " mm3)\n";
-    ::testing::Test::RecordProperty(m.name + " volume difference percent", std::to_string(100.0 * difference));
-    EXPECT_LT(std::abs(difference), 0.10) << "nonplanar " << np << " mm3 against planar " << pl << " mm3";
-  }
-}
-
-// With 100 % infill both slices are solid throughout, so any difference is material the
-// nonplanar stack adds twice (overlap with the planar layers) or leaves out (gaps).
-TEST(NonplanarTopError, SolidNonplanarSliceExtrudesWithinFivePercentOfTheSolidPlanarSlice) {
+// Slices every top case nonplanar and planar with 'infill_density_percent', prints the extruded
+// volumes ('label' names the run) and expects them within 'tolerance' of each other.
+void expect_volumes_close(double infill_density_percent, double tolerance, const std::string& label) {
   PrintConfig nonplanar_config;
-  nonplanar_config.infill_density_percent = 100.0;
+  nonplanar_config.infill_density_percent = infill_density_percent;
   PrintConfig planar_config = nonplanar_config;
   planar_config.nonplanar_layers = false;
   const Slicer nonplanar_slicer(nonplanar_config), planar_slicer(planar_config);
@@ -185,11 +166,24 @@ TEST(NonplanarTopError, SolidNonplanarSliceExtrudesWithinFivePercentOfTheSolidPl
     SliceResult nonplanar = nonplanar_slicer.plan(m.mesh), planar = planar_slicer.plan(m.mesh);
     const double np = extruded_volume_mm3(nonplanar_slicer, nonplanar), pl = extruded_volume_mm3(planar_slicer, planar);
     const double difference = (np - pl) / pl;
-    std::cout << "[ measured ] " << m.name << " at 100 % infill: extruded volume nonplanar " << np << " mm3, planar " << pl
+    std::cout << "[ measured ] " << m.name << label << ": extruded volume nonplanar " << np << " mm3, planar " << pl
               << " mm3, difference " << 100.0 * difference << " % (mesh " << m.mesh.volume() << " mm3)\n";
-    ::testing::Test::RecordProperty(m.name + " solid volume difference percent", std::to_string(100.0 * difference));
-    EXPECT_LT(std::abs(difference), 0.05) << "nonplanar " << np << " mm3 against planar " << pl << " mm3";
+    ::testing::Test::RecordProperty(m.name + label + " volume difference percent", std::to_string(100.0 * difference));
+    EXPECT_LT(std::abs(difference), tolerance) << "nonplanar " << np << " mm3 against planar " << pl << " mm3";
   }
+}
+
+// At 20 % infill the planar slice prints each shallow step's top as walls with a gap beside
+// them, where the nonplanar stack prints a whole solid top shell: the nonplanar slice takes a
+// few percent more (measured 2-8 %). Gross double or missing material would show far above that.
+TEST(NonplanarTopError, SparseNonplanarSliceExtrudesWithinTenPercentOfThePlanarSlice) {
+  expect_volumes_close(PrintConfig().infill_density_percent, 0.10, "");
+}
+
+// With 100 % infill both slices are solid throughout, so any difference is material the
+// nonplanar stack adds twice (overlap with the planar layers) or leaves out (gaps).
+TEST(NonplanarTopError, SolidNonplanarSliceExtrudesWithinFivePercentOfTheSolidPlanarSlice) {
+  expect_volumes_close(100.0, 0.05, " at 100 % infill");
 }
 
 }  // namespace
