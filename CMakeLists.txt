@@ -9,7 +9,8 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msgs shape_msgs actionlib_msgs)
+find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msgs shape_msgs actionlib_msgs
+  sensor_msgs std_srvs)
 find_package(Eigen3 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(assimp REQUIRED)
@@ -21,11 +22,12 @@ find_package(fcl REQUIRED)
 find_package(octomap REQUIRED)
 find_package(urdfdom REQUIRED)
 
-add_message_files(DIRECTORY msg FILES SurfaceReport.msg)
+add_message_files(DIRECTORY msg FILES SurfaceReport.msg GcodeChunk.msg PrinterStatus.msg)
 add_service_files(DIRECTORY srv FILES Slice.srv)
 add_action_files(DIRECTORY action FILES Slice.action)
-generate_messages(DEPENDENCIES std_msgs geometry_msgs shape_msgs actionlib_msgs)
-catkin_package(CATKIN_DEPENDS message_runtime std_msgs geometry_msgs shape_msgs actionlib_msgs)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs shape_msgs actionlib_msgs sensor_msgs)
+catkin_package(CATKIN_DEPENDS message_runtime std_msgs geometry_msgs shape_msgs actionlib_msgs
+  sensor_msgs std_srvs)
 
 # The core never includes ROS. Debian installs ROS headers in /usr/include, so include paths
 # cannot keep them out; this check fails the build instead when a core file names one.
@@ -35,7 +37,7 @@ add_custom_target(check_core_has_no_ros
 
 # The core: one static library per folder, so each stage builds and tests alone.
 # Folder and the core folders it depends on:
-set(NPS_MODULES geometry io config slicing toolpaths nonplanar collision gcode pipeline)
+set(NPS_MODULES geometry io config slicing toolpaths nonplanar collision gcode pipeline driver)
 set(NPS_DEPS_geometry "")
 set(NPS_DEPS_io geometry)
 set(NPS_DEPS_config "")
@@ -45,6 +47,8 @@ set(NPS_DEPS_nonplanar geometry slicing toolpaths config)
 set(NPS_DEPS_collision geometry io toolpaths)
 set(NPS_DEPS_gcode toolpaths config geometry)
 set(NPS_DEPS_pipeline geometry io config slicing toolpaths nonplanar collision gcode)
+# The driver (serial port, Marlin host protocol, chunked stream) needs none of the slicer.
+set(NPS_DEPS_driver "")
 foreach(module ${NPS_MODULES})
   file(GLOB MODULE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/*.cpp)
   add_library(nps_${module} STATIC ${MODULE_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/src/common/empty.cpp)
@@ -79,20 +83,34 @@ add_executable(nps_make_models tools/nps_make_models.cpp)
 target_link_libraries(nps_make_models PRIVATE nps_test_support)
 set_target_properties(nps_make_models PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 
+# A virtual Marlin printer on a pseudo-terminal, for the driver's tests, benchmark and demo. It
+# shares no code with the driver, so the two cannot agree on a mistake.
+file(GLOB VIRTUAL_PRINTER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/virtual_printer/*.cpp)
+add_executable(nps_virtual_printer tools/nps_virtual_printer.cpp ${VIRTUAL_PRINTER_SOURCES})
+target_include_directories(nps_virtual_printer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tools)
+target_compile_options(nps_virtual_printer PRIVATE -Wall -Wextra)
+target_link_libraries(nps_virtual_printer PRIVATE Threads::Threads util)
+set_target_properties(nps_virtual_printer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+
 # One gtest executable per core folder: test/<folder>/*.cpp -> test_<folder>.
 if(CATKIN_ENABLE_TESTING OR NOT DEFINED CATKIN_ENABLE_TESTING)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  foreach(folder geometry io slicing toolpaths nonplanar collision gcode config pipeline)
+  foreach(folder geometry io slicing toolpaths nonplanar collision gcode config pipeline driver)
     file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/${folder}/*.cpp)
     if(TEST_SOURCES)
       add_executable(test_${folder} ${TEST_SOURCES})
       target_link_libraries(test_${folder} PRIVATE nps_${folder} nps_core nps_test_support GTest::gtest_main)
       target_compile_definitions(test_${folder} PRIVATE
-        NPS_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}" NPS_CLI="$<TARGET_FILE:nps_slice>")
+        NPS_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}" NPS_CLI="$<TARGET_FILE:nps_slice>"
+        NPS_VIRTUAL_PRINTER="$<TARGET_FILE:nps_virtual_printer>")
       if(folder STREQUAL "pipeline")
         add_dependencies(test_${folder} nps_slice)
+      endif()
+      if(folder STREQUAL "driver")
+        add_dependencies(test_${folder} nps_virtual_printer)
+        target_link_libraries(test_${folder} PRIVATE util)
       endif()
       gtest_discover_tests(test_${folder} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
         DISCOVERY_TIMEOUT 60)
@@ -100,7 +118,7 @@ if(CATKIN_ENABLE_TESTING OR NOT DEFINED CATKIN_ENABLE_TESTING)
   endforeach()
 endif()
 
-install(TARGETS nps_slice RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS nps_slice nps_virtual_printer RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY config urdf launch models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 # --- ROS node ---

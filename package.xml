@@ -22,6 +22,9 @@
   <depend>visualization_msgs</depend>
   <depend>geometry_msgs</depend>
   <depend>shape_msgs</depend>
+  <depend>sensor_msgs</depend>
+  <depend>std_srvs</depend>
+  <exec_depend>robot_state_publisher</exec_depend>
 
   <depend>eigen</depend>
   <depend>libpolyclipping-dev</depend>
