@@ -8,6 +8,7 @@
 
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/octree/octree.h>
+#include <fcl/geometry/shape/box.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/collision_object.h>
 
@@ -47,12 +48,48 @@ struct Underside {
   double cell_mm = 1.0;
   int columns = 0, rows = 0;
   std::vector<double> lowest;
+  // The lowest over every window of 'window' x 'window' cells, by the window's first cell
+  // (offset by window - 1, so windows that start off the grid have a slot too): a voxel column
+  // then costs one lookup instead of one per cell it covers.
+  int window = 1;
+  std::vector<double> lowest_in_window;
 
   double at(int c, int r) const {
     if (c < 0 || r < 0 || c >= columns || r >= rows) return kInf;
     return lowest[static_cast<std::size_t>(r) * columns + c];
   }
+  double lowest_from(int c, int r) const {
+    c += window - 1;
+    r += window - 1;
+    const int wc = columns + window - 1, wr = rows + window - 1;
+    if (c < 0 || r < 0 || c >= wc || r >= wr) return kInf;
+    return lowest_in_window[static_cast<std::size_t>(r) * wc + c];
+  }
 };
+
+// Fills 'u.lowest_in_window' for windows of 'window' cells a side: first along rows, then
+// along columns (a minimum separates).
+void fill_windows(Underside& u, int window) {
+  u.window = window;
+  const int wc = u.columns + window - 1, wr = u.rows + window - 1;
+  std::vector<double> along_x(static_cast<std::size_t>(wc) * u.rows, kInf);
+  for (int r = 0; r < u.rows; ++r)
+    for (int c = 0; c < wc; ++c) {
+      double low = kInf;
+      for (int k = 0; k < window; ++k) low = std::min(low, u.at(c - (window - 1) + k, r));
+      along_x[static_cast<std::size_t>(r) * wc + c] = low;
+    }
+  u.lowest_in_window.assign(static_cast<std::size_t>(wc) * wr, kInf);
+  for (int r = 0; r < wr; ++r)
+    for (int c = 0; c < wc; ++c) {
+      double low = kInf;
+      for (int k = 0; k < window; ++k) {
+        const int rr = r - (window - 1) + k;
+        if (rr >= 0 && rr < u.rows) low = std::min(low, along_x[static_cast<std::size_t>(rr) * wc + c]);
+      }
+      u.lowest_in_window[static_cast<std::size_t>(r) * wc + c] = low;
+    }
+}
 
 // Clips the triangle 'a, b, c' to the XY rectangle 'lo'..'hi' and returns the lowest Z of what
 // is left (+infinity: nothing). A plane's lowest point over a polygon is one of its corners.
@@ -92,7 +129,7 @@ fcl::AABBd placed_box(const fcl::CollisionObjectd& object) {
 // The underside of 'object' placed with the tip at the origin; meshes cell by cell, other
 // shapes as their box's bottom. Too wide a shape gets none (its lookup would cost more than
 // the coarse cull saves).
-Underside make_underside(const fcl::CollisionObjectd& object, double cell_mm) {
+Underside make_underside(const fcl::CollisionObjectd& object, double cell_mm, double voxel_mm) {
   constexpr int kMaxCells = 1 << 16;
   Underside u;
   const fcl::AABBd box = placed_box(object);
@@ -124,6 +161,9 @@ Underside make_underside(const fcl::CollisionObjectd& object, double cell_mm) {
       }
     }
   }
+  // A voxel column spans voxel / cell_mm cells, one more where it straddles a cell border, and
+  // one more for rounding: the window errs on the low (safe) side.
+  fill_windows(u, static_cast<int>(std::ceil(voxel_mm / cell_mm - 1e-9)) + 2);
   u.valid = true;
   return u;
 }
@@ -177,7 +217,9 @@ class HeadCheck {
         options_(options),
         volume_(options.voxel_mm),
         coarse_(grid_covering(layers, kCoarseCellMm)),
-        fine_(grid_covering(layers, options.voxel_mm)) {
+        fine_(grid_covering(layers, options.voxel_mm)),
+        voxel_object_(std::make_unique<fcl::CollisionObjectd>(
+            std::make_shared<fcl::Boxd>(options.voxel_mm, options.voxel_mm, options.voxel_mm))) {
     const std::vector<PrinterLink>& links = printer.links();
     // Shapes follow the tip rigidly on a Cartesian printer: look at them once, tip at 0.
     const std::vector<Eigen::Isometry3d> poses = printer.link_poses(Vec3::Zero());
@@ -195,7 +237,7 @@ class HeadCheck {
                              std::hypot(dx, dy) <= options.tip_clearance_radius_mm;
         // Finer than the voxels: over a voxel column the underside is then the lowest of a few
         // small cells, not of four voxel-sized ones, and far fewer near misses reach FCL.
-        s.underside = make_underside(*s.object, options.voxel_mm / kUndersideCellsPerVoxel);
+        s.underside = make_underside(*s.object, options.voxel_mm / kUndersideCellsPerVoxel, options.voxel_mm);
         shapes_.push_back(std::move(s));
       }
     }
@@ -237,8 +279,6 @@ class HeadCheck {
   void check(const std::vector<TipSample>& samples, const ExtrusionPath& path, const LayerToolpaths& layer,
              std::vector<HeadCollision>& out) {
     if (volume_.empty() || samples.empty()) return;  // FCL must not see an empty tree
-    tree_ = volume_.tree();  // inner nodes up to date before FCL walks them
-    if (!octree_) octree_ = std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::OcTreed>(tree_));
     std::vector<int> hit_of_link(printer_.links().size(), -1);  // index into 'out'
     for (const TipSample& sample : samples) {
       // Nothing printed reaches up to the tip: no link can touch it.
@@ -294,8 +334,12 @@ class HeadCheck {
     const double voxel = options_.voxel_mm;
     if (coarse_.max_in(Vec2(box.min_.x(), box.min_.y()), Vec2(box.max_.x(), box.max_.y())) + voxel < box.min_.z())
       return false;
-    if (below_underside(s, pose, tip)) return false;
+    if (underside_applies(s, pose, tip)) return voxels_touch(s, tip, contact);
 
+    // Inner nodes up to date before FCL walks them; only here, because most shapes never get
+    // this far and the refresh walks the whole tree.
+    tree_ = volume_.tree();
+    if (!octree_) octree_ = std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::OcTreed>(tree_));
     fcl::CollisionRequestd request(1, true);
     fcl::CollisionResultd result;
     if (s.reaches_tip_zone) free_tip_zone(tip);
@@ -306,42 +350,60 @@ class HeadCheck {
     return true;
   }
 
-  // True when, column by column under the shape, the material stays below the shape's
-  // underside, or (in the tip zone) no higher than the tip clearance: then FCL need not look.
-  bool below_underside(const ShapeObject& s, const Eigen::Isometry3d& pose, const Vec3& tip) const {
+  // The underside of 's' holds at 'pose' only while the shape follows the tip by a pure
+  // translation (always, on a Cartesian printer).
+  static bool underside_applies(const ShapeObject& s, const Eigen::Isometry3d& pose, const Vec3& tip) {
     const Underside& u = s.underside;
-    if (!u.valid) return false;
-    // Only a pure translation with the tip keeps the underside valid.
-    if ((pose.linear() - u.relative.linear()).norm() > 1e-9 ||
-        (pose.translation() - tip - u.relative.translation()).norm() > 1e-9)
-      return false;
+    return u.valid && (pose.linear() - u.relative.linear()).norm() <= 1e-9 &&
+           (pose.translation() - tip - u.relative.translation()).norm() <= 1e-9;
+  }
+
+  // The shape against the printed voxels under it, for a shape with an underside: column by
+  // column, only voxels above the shape's lowest point over the column can touch it, and only
+  // those outside the tip zone count. Each such occupied voxel goes to FCL as a box (exact, as
+  // the octree query would test it), so a walk of the whole tree from its root is saved.
+  bool voxels_touch(const ShapeObject& s, const Vec3& tip, Vec3& contact) {
+    const Underside& u = s.underside;
     const double voxel = options_.voxel_mm;
     const double zone_radius = options_.tip_clearance_radius_mm;
     const double zone_top = tip.z() + options_.tip_clearance_height_mm;
+    // The tip zone's voxels: from the one under the tip's own up to the one holding zone_top.
+    const double zone_bottom = (std::floor(tip.z() / voxel) - 1.0) * voxel;
+    const octomap::OcTree& tree = volume_.leaves();
     const Vec2 lo = tip.head<2>() + u.min_xy, hi = lo + Vec2(u.columns, u.rows) * u.cell_mm;
     for (int r = fine_.row(lo.y()); r <= fine_.row(hi.y()); ++r) {
       for (int c = fine_.column(lo.x()); c <= fine_.column(hi.x()); ++c) {
         const double top = fine_.top(c, r);
         if (top == -kInf) continue;
+        const Vec2 column_min = fine_.cell_min(c, r);
         // The underside over this column: the shape's cells it overlaps (tip-relative).
-        const Vec2 cell_lo = fine_.cell_min(c, r) - tip.head<2>() - u.min_xy;
-        const Vec2 cell_hi = cell_lo + Vec2::Constant(fine_.cell_mm());
-        double lowest = kInf;
-        for (int ur = static_cast<int>(std::floor(cell_lo.y() / u.cell_mm));
-             ur <= static_cast<int>(std::floor(cell_hi.y() / u.cell_mm)); ++ur) {
-          for (int uc = static_cast<int>(std::floor(cell_lo.x() / u.cell_mm));
-               uc <= static_cast<int>(std::floor(cell_hi.x() / u.cell_mm)); ++uc) {
-            lowest = std::min(lowest, u.at(uc, ur));
-          }
-        }
-        const double underside = tip.z() + lowest;
+        const Vec2 cell_lo = column_min - tip.head<2>() - u.min_xy;
+        const double underside = tip.z() + u.lowest_from(static_cast<int>(std::floor(cell_lo.x() / u.cell_mm)),
+                                                         static_cast<int>(std::floor(cell_lo.y() / u.cell_mm)));
         // The voxel holding the bead's top ends at the next voxel boundary above it.
-        if ((std::floor((top - kTopInsetMm) / voxel) + 1.0) * voxel <= underside) continue;
-        if (top <= zone_top && column_within(fine_.cell_min(c, r), voxel, tip, zone_radius)) continue;
-        return false;
+        const double top_voxel = std::floor((top - kTopInsetMm) / voxel);
+        if ((top_voxel + 1.0) * voxel <= underside) continue;
+        const bool in_zone_column = column_within(column_min, voxel, tip, zone_radius);
+        if (in_zone_column && top <= zone_top) continue;
+        for (double k = std::floor(underside / voxel); k <= top_voxel; k += 1.0) {
+          const double bottom = k * voxel;
+          if (in_zone_column && bottom >= zone_bottom - 1e-9 && bottom <= zone_top) continue;
+          const Vec3 centre(column_min.x() + 0.5 * voxel, column_min.y() + 0.5 * voxel, bottom + 0.5 * voxel);
+          octomap::OcTreeKey key;
+          if (!tree.coordToKeyChecked(centre.x(), centre.y(), centre.z(), key)) continue;
+          const octomap::OcTreeNode* node = tree.search(key);
+          if (node == nullptr || !tree.isNodeOccupied(node)) continue;
+          voxel_object_->setTransform(Eigen::Isometry3d(Eigen::Translation3d(centre)));
+          fcl::CollisionRequestd request(1, true);
+          fcl::CollisionResultd result;
+          fcl::collide(s.object.get(), voxel_object_.get(), request, result);
+          if (!result.isCollision()) continue;
+          contact = result.getContact(0).pos;
+          return true;
+        }
       }
     }
-    return true;
+    return false;
   }
 
   // Hides, for one query, the occupied voxels the nozzle may touch in the tip zone: in a
@@ -379,6 +441,7 @@ class HeadCheck {
   std::vector<ShapeObject> shapes_;
   std::shared_ptr<const octomap::OcTree> tree_;
   std::unique_ptr<fcl::CollisionObjectd> octree_;
+  std::unique_ptr<fcl::CollisionObjectd> voxel_object_;  // one voxel, moved to each one tested
 };
 
 }  // namespace

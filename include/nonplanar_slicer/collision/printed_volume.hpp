@@ -27,6 +27,8 @@ class PrintedVolume {
 
   // The tree, with inner nodes brought up to date (FCL reads them).
   std::shared_ptr<const octomap::OcTree> tree();
+  // The tree as it is: its leaves are right, its inner nodes may lag (enough for search()).
+  const octomap::OcTree& leaves() const { return *tree_; }
 
   // Hides the occupied voxels among 'keys' from queries until show_hidden() (the nozzle's own
   // tip zone during one query); inner nodes follow at once.
