@@ -56,7 +56,7 @@ end_gcode: |
   G28 X0 ; park X
   M84 ; motors off
 
-# The printhead for the collision check: cone (fast, the thesis's model), or urdf / both (the
-# real head of printhead_urdf in FCL against an OctoMap of the printed volume; slower)
-collision_model: cone
+# The printhead for the collision check: both = the cone first (the thesis's model), then the
+# real head of printhead_urdf in FCL against an OctoMap of the printed volume; cone or urdf alone
+collision_model: both
 printhead_urdf: urdf/e3d_slim.urdf

@@ -67,6 +67,6 @@ printhead_cone_angle_deg: 8
 printhead_cone_height_mm: 50
 
 # The printhead for the collision check: both = the cone first, then the real head of
-# printhead_urdf in FCL against an OctoMap of the printed volume (slower; cone alone is fast)
+# printhead_urdf in FCL against an OctoMap of the printed volume (cone or urdf alone also work)
 collision_model: both
 printhead_urdf: urdf/ultimaker2.urdf

@@ -193,7 +193,11 @@ double steepest_extrusion_deg(const std::string& gcode, std::string& where) {
 }
 
 TEST(NonplanarShellGeometry, RampsUpToTheLimitPrintNonplanarAndSteeperOnesPlanar) {
-  const PrintConfig config;  // nonplanar_max_angle_deg = 20
+  // The angle limit alone: the cone head (8 deg over 50 mm, the part's own projection set
+  // aside as in the thesis). The real E3D head of the default URDF hits 15 and 20 degree
+  // ramps with its heater block, as it would on the printer.
+  PrintConfig config;  // nonplanar_max_angle_deg = 20
+  config.collision_model = CollisionModel::Cone;
   for (int angle = 5; angle <= 40; angle += 5) {
     SCOPED_TRACE("ramp of " + std::to_string(angle) + " degrees");
     const Slicer slicer(config);

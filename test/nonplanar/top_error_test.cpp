@@ -104,11 +104,13 @@ TopError top_error(const SliceResult& result, const TriangleMesh& mesh, const Ex
   return e;
 }
 
-// The accepted surfaces' projections, 1 mm in from their borders (walls, perimeter corners).
+// The projections printed nonplanar (accepted surfaces, and what a clip kept), 1 mm in from
+// their borders (walls, perimeter corners).
 ExPolygons accepted_region(const SliceResult& result) {
   ExPolygons region;
   for (const NonplanarSurface& s : result.surfaces)
-    if (s.verdict == SurfaceVerdict::Accepted) region.insert(region.end(), s.projection.begin(), s.projection.end());
+    if (s.verdict == SurfaceVerdict::Accepted || s.verdict == SurfaceVerdict::Clipped)
+      region.insert(region.end(), s.projection.begin(), s.projection.end());
   return offset_ex(union_ex(region), -scaled(1.0));
 }
 
@@ -133,7 +135,9 @@ TEST(NonplanarTopError, PrintedTopFollowsTheModelTopFarCloserThanPlanarStairStep
     const SliceResult nonplanar = Slicer(nonplanar_config).plan(m.mesh);
     const SliceResult planar = Slicer(planar_config).plan(m.mesh);
     const ExPolygons region = accepted_region(nonplanar);
-    ASSERT_GT(area_mm2(region), 0.0) << "no accepted surface to measure on";
+    std::string verdicts;
+    for (const NonplanarSurface& s : nonplanar.surfaces) verdicts += "\n  surface: " + s.reason;
+    ASSERT_GT(area_mm2(region), 0.0) << "no surface printed nonplanar to measure on" << verdicts;
     const TopError np = top_error(nonplanar, mesh, region), pl = top_error(planar, mesh, region);
     ASSERT_GT(np.samples, 100u);
     const double ratio = np.mean_mm / pl.mean_mm;

@@ -106,9 +106,9 @@ struct PrintConfig {
   // 45 deg up to 7.5 mm.
   double printhead_cone_angle_deg = 8.0;
   double printhead_cone_height_mm = 50.0;
-  // Cone by default for now: the URDF check is correct but several times slower than slicing
-  // (bench/); the Ultimaker 2 profile turns it on.
-  CollisionModel collision_model = CollisionModel::Cone;
+  // Both: the fast cone check first, then the real head of printhead_urdf on what survived
+  // (it costs about half the planar slicing time, bench/urdf_check).
+  CollisionModel collision_model = CollisionModel::Both;
   // The printer's URDF (relative to the package or absolute); needed by the urdf model. The
   // default is the generic printer's slim head.
   std::string printhead_urdf = "urdf/e3d_slim.urdf";
