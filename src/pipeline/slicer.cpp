@@ -136,6 +136,10 @@ Slicer::Slicer(PrintConfig config, const std::string& package_dir) : config_(std
   }
 }
 
+void Slicer::use_printer(std::shared_ptr<const PrinterModel> printer) {
+  if (printer_ && printer) printer_ = std::move(printer);
+}
+
 // Rounds of the head review: clip, plan again; after the last, surfaces still hit are dropped.
 constexpr int kHeadReviewRounds = 3;
 
@@ -313,9 +317,15 @@ void Slicer::write_gcode(SliceResult& result, const std::string& gcode_path,
 SliceResult slice_file(const std::string& mesh_path, const PrintConfig& config,
                        const std::string& gcode_path, const ProgressCallback& progress,
                        const std::string& package_dir, const std::string& volume_bt_path) {
-  const auto started = std::chrono::steady_clock::now();
   Slicer slicer(config, package_dir);
   if (!volume_bt_path.empty()) slicer.save_printed_volume(volume_bt_path);
+  return slice_file(mesh_path, slicer, gcode_path, progress);
+}
+
+SliceResult slice_file(const std::string& mesh_path, const Slicer& slicer, const std::string& gcode_path,
+                       const ProgressCallback& progress) {
+  const auto started = std::chrono::steady_clock::now();
+  const PrintConfig& config = slicer.config();
   report_progress(progress, {"read", 0.0, -1});
   MeshLimits limits;
   limits.max_facets = config.max_facets;

@@ -17,6 +17,7 @@
 
 #include "nonplanar_slicer/common/error.hpp"
 #include "nonplanar_slicer/config/print_config.hpp"
+#include "nonplanar_slicer/gcode/gcode_reader.hpp"
 #include "nonplanar_slicer/io/mesh_reader.hpp"
 #include "nonplanar_slicer/pipeline/slicer.hpp"
 #include "nonplanar_slicer/ros/marker_conversion.hpp"
@@ -111,6 +112,33 @@ SlicerNode::SlicerNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
   private_nh_.param<std::string>("output_dir", output_dir_, "/tmp/nonplanar_slicer");
   private_nh_.param<bool>("return_gcode", return_gcode_, false);
   private_nh_.param<std::string>("frame_id", frame_id_, "print_bed");
+  private_nh_.param<std::string>("printhead_urdf", printhead_urdf_, "");
+  private_nh_.param<bool>("use_robot_description", use_robot_description_, false);
+  private_nh_.param<bool>("publish_bed_frame", publish_bed_frame_, true);
+  bool head_joint_states = false;
+  double head_animation_speed = 10.0;
+  private_nh_.param<bool>("head_joint_states", head_joint_states, false);
+  private_nh_.param<double>("head_animation_speed", head_animation_speed, 10.0);
+  if (head_joint_states) {
+    std::shared_ptr<const nps::PrinterModel> printer;
+    try {
+      printer = RobotDescriptionPrinter();
+      if (!printer) {
+        const std::string package_dir = nps::default_package_dir();
+        nps::PrintConfig config =
+            nps::load_profile(nps::resolve_profile_path(default_profile_, package_dir + "/config/printers"));
+        if (!printhead_urdf_.empty()) config.printhead_urdf = printhead_urdf_;
+        const std::string& urdf = config.printhead_urdf;
+        printer = std::make_shared<nps::PrinterModel>(nps::PrinterModel::from_urdf_file(
+            !urdf.empty() && urdf[0] == '/' ? urdf : package_dir + "/" + urdf, package_dir));
+      }
+    } catch (const std::exception& e) {
+      ROS_ERROR("slicer_node: ~head_joint_states needs the printer's URDF: %s", e.what());
+    }
+    // The head parked 50 mm above the bed's origin until a job moves it.
+    head_joint_states_ = std::make_unique<HeadJointStates>(nh_, printer, head_animation_speed, 30.0,
+                                                           nps::Vec3(0.0, 0.0, 50.0));
+  }
   marker_pub_ = private_nh_.advertise<visualization_msgs::MarkerArray>("toolpath_markers", 1, true);
   geometry_msgs::Pose identity;
   identity.orientation.w = 1.0;
@@ -223,6 +251,18 @@ SlicerNode::JobOutcome SlicerNode::RunGuardedJob(const Slice::Request& request,
   return outcome;
 }
 
+std::shared_ptr<const nps::PrinterModel> SlicerNode::RobotDescriptionPrinter() const {
+  if (!use_robot_description_) return nullptr;
+  std::string urdf;
+  if (!nh_.getParam("robot_description", urdf) || urdf.empty()) {
+    throw nps::InputError("~use_robot_description is set, but the parameter '" + nh_.resolveName("robot_description") +
+                          "' holds no URDF; load one (as robot_state_publisher does) or unset it");
+  }
+  const std::string package_dir = nps::default_package_dir();
+  return std::make_shared<nps::PrinterModel>(
+      nps::PrinterModel::from_urdf_string(urdf, "robot_description", package_dir, package_dir));
+}
+
 void SlicerNode::PublishTransforms(const geometry_msgs::Pose& part_pose) {
   const ros::Time now = ros::Time::now();
   geometry_msgs::TransformStamped bed;
@@ -251,7 +291,9 @@ void SlicerNode::PublishTransforms(const geometry_msgs::Pose& part_pose) {
       part.transform.rotation.w = 1.0;
     }
   }
-  tf_broadcaster_.sendTransform(std::vector<geometry_msgs::TransformStamped>{bed, part});
+  std::vector<geometry_msgs::TransformStamped> transforms{part};
+  if (publish_bed_frame_) transforms.push_back(bed);
+  tf_broadcaster_.sendTransform(transforms);
 }
 
 void SlicerNode::PublishMarkers(const nps::SliceResult& result) {
@@ -264,15 +306,17 @@ void SlicerNode::RunJob(const Slice::Request& request, const std::string& job_id
   if (request.stream_to_printer) {
     throw nps::InputError("stream_to_printer is not supported yet by slicer_node");
   }
-  if (request.skip_collision_check) {
-    throw nps::InputError("skip_collision_check is not supported yet by slicer_node");
-  }
   const std::string package_dir = nps::default_package_dir();
   const std::string profile = request.profile.empty() ? default_profile_ : request.profile;
   nps::PrintConfig config =
       nps::load_profile(nps::resolve_profile_path(profile, package_dir + "/config/printers"));
+  if (!printhead_urdf_.empty()) config.printhead_urdf = printhead_urdf_;
   if (!request.options_yaml.empty()) nps::apply_yaml(config, request.options_yaml, "options_yaml");
+  // The URDF head check is skipped; the cone, part of finding the surfaces, still judges.
+  if (request.skip_collision_check) config.collision_model = nps::CollisionModel::Cone;
   ApplyMeshPose(request.mesh_pose, config);
+  nps::Slicer slicer(config, package_dir);
+  slicer.use_printer(RobotDescriptionPrinter());
 
   const std::string mesh_path = ResolveMeshPath(request.mesh_path);
   const std::string stem = mesh_path.empty() ? "mesh" : fs::path(mesh_path).stem().string();
@@ -282,10 +326,9 @@ void SlicerNode::RunJob(const Slice::Request& request, const std::string& job_id
 
   nps::SliceResult result;
   if (!mesh_path.empty()) {
-    result = nps::slice_file(mesh_path, config, gcode_path, progress, package_dir);
+    result = nps::slice_file(mesh_path, slicer, gcode_path, progress);
   } else {
     const auto started = std::chrono::steady_clock::now();
-    nps::Slicer slicer(config, package_dir);
     nps::MeshReport report;
     nps::report_progress(progress, {"read", 0.0, -1});
     nps::TriangleMesh mesh = ToTriangleMesh(request.mesh, "mesh", &report);
@@ -298,6 +341,11 @@ void SlicerNode::RunJob(const Slice::Request& request, const std::string& job_id
   FillSliceResponse(result, response);
   PublishTransforms(request.mesh_pose);
   if (!request.skip_markers) PublishMarkers(result);
+  if (head_joint_states_) {
+    if (slicer.printer()) head_joint_states_->SetPrinter(slicer.printer());
+    std::ifstream gcode(gcode_path);
+    head_joint_states_->Play(nps::read_gcode(gcode, gcode_path).moves);
+  }
   response.gcode_path = gcode_path;
   if (return_gcode_) response.gcode = ReadFile(gcode_path);
   response.message = "sliced " + (mesh_path.empty() ? std::string("the mesh") : mesh_path) +

@@ -7,6 +7,7 @@ import shutil
 import struct
 import subprocess
 import tempfile
+import threading
 import unittest
 
 import rosgraph
@@ -114,9 +115,47 @@ class SliceServiceTest(unittest.TestCase):
         self.assert_refused(self.call(mesh=broken), "vertex 99")
         self.assert_refused(self.call(), "no triangles")
 
+    def test_concurrent_requests_are_each_served_like_a_single_one(self):
+        # The node queues jobs (one at a time); callers that ask at once must each get their own
+        # correct answer, and a bad request among them must not disturb the others.
+        jobs = {"a": "layer_height_mm: 0.2", "b": "layer_height_mm: 0.3", "c": "infill_density_percent: 40",
+                "d": "layer_height_mm: 0.25"}
+        alone = {}
+        for name, options in jobs.items():
+            response = self.call(mesh_path=self.cube, options_yaml=options, gcode_path="alone_%s.gcode" % name)
+            self.assertTrue(response.success, response.message)
+            alone[name] = response.gcode_path
+        replies = {}
+
+        def ask(name, **fields):
+            proxy = rospy.ServiceProxy("/slice", Slice)  # a connection of its own per caller
+            replies[name] = proxy(SliceRequest(**fields))
+
+        threads = [threading.Thread(target=ask, args=(name,),
+                                    kwargs=dict(mesh_path=self.cube, options_yaml=options,
+                                                gcode_path="together_%s.gcode" % name))
+                   for name, options in jobs.items()]
+        threads.append(threading.Thread(target=ask, args=("bad",),
+                                        kwargs=dict(mesh_path=self.cube, options_yaml="layer_height_mm: 7")))
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join(timeout=240)
+        self.assertEqual(set(replies), set(jobs) | {"bad"})
+        self.assert_refused(replies["bad"], "layer_height_mm")
+        self.assertEqual(len({r.job_id for r in replies.values()}), len(replies), "job ids must differ")
+        for name in jobs:
+            self.assertTrue(replies[name].success, replies[name].message)
+            self.assertTrue(filecmp.cmp(replies[name].gcode_path, alone[name], shallow=False),
+                            "job %s asked together with others differs from the same job alone" % name)
+
     def test_bad_requests_fail_with_a_message_and_the_node_keeps_serving(self):
         missing = os.path.join(self.tmp, "no_such_part.stl")
         self.assert_refused(self.call(mesh_path=missing), "no_such_part.stl")
+        garbage = os.path.join(self.tmp, "garbage.stl")
+        with open(garbage, "wb") as f:
+            f.write(b"this is no mesh at all\n" * 3)
+        self.assert_refused(self.call(mesh_path=garbage), "garbage.stl")
         self.assert_refused(self.call(mesh_path=self.cube, profile="no_such_profile"), "no_such_profile")
         self.assert_refused(self.call(mesh_path=self.cube, options_yaml="layer_height_mm: -1"), "layer_height_mm")
         self.assert_refused(self.call(mesh_path=self.cube, gcode_path="/etc/x.gcode"), "/etc/x.gcode")

@@ -65,6 +65,11 @@ class Slicer {
   // collision, the surfaces it touches are cut and planning runs again.
   SliceResult plan(TriangleMesh mesh, const ProgressCallback& progress = {}) const;
 
+  // Judges with 'printer' instead of the config's printhead_urdf (a URDF that came as text,
+  // such as ROS's robot_description). No effect when the cone alone judges.
+  void use_printer(std::shared_ptr<const PrinterModel> printer);
+  // The printhead the URDF check uses (null when the cone alone judges).
+  const std::shared_ptr<const PrinterModel>& printer() const { return printer_; }
   // Writes the printed volume of the head review to 'path' (.bt, for octovis) on each plan.
   void save_printed_volume(const std::string& path) { save_volume_bt_ = path; }
 
@@ -95,5 +100,8 @@ SliceResult slice_file(const std::string& mesh_path, const PrintConfig& config,
                        const std::string& gcode_path, const ProgressCallback& progress = {},
                        const std::string& package_dir = default_package_dir(),
                        const std::string& volume_bt_path = "");
+// The same with a slicer the caller set up (its config's mesh limits apply).
+SliceResult slice_file(const std::string& mesh_path, const Slicer& slicer, const std::string& gcode_path,
+                       const ProgressCallback& progress = {});
 
 }  // namespace nps

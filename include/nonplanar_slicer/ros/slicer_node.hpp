@@ -16,6 +16,7 @@
 #include "nonplanar_slicer/SliceAction.h"
 #include "nonplanar_slicer/common/progress.hpp"
 #include "nonplanar_slicer/pipeline/slicer.hpp"
+#include "nonplanar_slicer/ros/head_joint_states.hpp"
 
 namespace nonplanar_slicer {
 
@@ -34,9 +35,12 @@ std::string ResolveGcodePath(const std::string& requested, const std::string& ou
 // heard even while a service call holds the main thread.
 class SlicerNode {
  public:
-  // Reads ~profile, ~output_dir, ~return_gcode and ~frame_id from 'private_nh', advertises
-  // /slice and /slice_action on 'nh' and the latched ~toolpath_markers, and publishes the static
-  // transforms world -> print_bed -> part (identity until a request gives a mesh_pose).
+  // Reads its parameters from 'private_nh' (~profile, ~output_dir, ~return_gcode, ~frame_id,
+  // ~printhead_urdf, ~use_robot_description, ~publish_bed_frame, ~head_joint_states,
+  // ~head_animation_speed; see launch/slicer.launch), advertises /slice and /slice_action on 'nh'
+  // and the latched ~toolpath_markers, and publishes the static transforms print_bed -> part
+  // (identity until a request gives a mesh_pose) and, unless the URDF does it through
+  // robot_state_publisher, world -> print_bed.
   SlicerNode(ros::NodeHandle nh, ros::NodeHandle private_nh);
   ~SlicerNode();
 
@@ -61,8 +65,11 @@ class SlicerNode {
   // Slices 'request' into 'response' (throws for bad input, nps::Cancelled when cancelled).
   void RunJob(const Slice::Request& request, const std::string& job_id,
               const nps::ProgressCallback& progress, Slice::Response& response);
-  // Publishes world -> print_bed (identity) and print_bed -> part ('part_pose').
+  // Publishes print_bed -> part ('part_pose') and, with ~publish_bed_frame, world -> print_bed
+  // (identity).
   void PublishTransforms(const geometry_msgs::Pose& part_pose);
+  // The printhead from the robot_description parameter (null unless ~use_robot_description).
+  std::shared_ptr<const nps::PrinterModel> RobotDescriptionPrinter() const;
   // Publishes the markers of 'result' on ~toolpath_markers.
   void PublishMarkers(const nps::SliceResult& result);
 
@@ -75,6 +82,10 @@ class SlicerNode {
   std::string default_profile_;
   std::string output_dir_;
   bool return_gcode_ = false;
+  std::string printhead_urdf_;        // overrides the profile's printhead_urdf when set
+  bool use_robot_description_ = false;
+  bool publish_bed_frame_ = true;
+  std::unique_ptr<HeadJointStates> head_joint_states_;  // null unless ~head_joint_states
   unsigned long job_counter_ = 0;  // guarded by job_mutex_
   std::mutex job_mutex_;            // held for the whole of a job (service or action)
   ros::CallbackQueue action_queue_;
