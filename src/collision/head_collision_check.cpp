@@ -448,7 +448,8 @@ class HeadCheck {
 
 std::vector<HeadCollision> check_head_collisions(const std::vector<LayerToolpaths>& layers,
                                                  const PrinterModel& printer,
-                                                 const HeadCheckOptions& options) {
+                                                 const HeadCheckOptions& options,
+                                                 PrintedVolumeCubes* volume_cubes) {
   if (!(options.sample_spacing_mm > 0.0)) {
     throw InputError("head check sample spacing " + std::to_string(options.sample_spacing_mm) +
                      " mm: must be positive");
@@ -485,6 +486,8 @@ std::vector<HeadCollision> check_head_collisions(const std::vector<LayerToolpath
     }
   }
   if (save) check.volume().save_bt(options.save_volume_bt);
+  if (volume_cubes && options.volume_cube_mm > 0.0)
+    *volume_cubes = check.volume().cubes(options.volume_cube_mm, options.volume_max_cubes);
   return collisions;
 }
 

@@ -83,6 +83,31 @@ std::shared_ptr<const octomap::OcTree> PrintedVolume::tree() {
   return tree_;
 }
 
+PrintedVolumeCubes PrintedVolume::cubes(double edge_mm, std::size_t max_cubes) {
+  PrintedVolumeCubes out;
+  if (empty()) return out;
+  tree();  // inner nodes carry the occupancy of their children
+  const int max_depth = static_cast<int>(tree_->getTreeDepth());
+  int levels_up = std::max(0, static_cast<int>(std::lround(std::log2(std::max(edge_mm, resolution_mm_) / resolution_mm_))));
+  for (; levels_up < max_depth; ++levels_up) {
+    out.centres_mm.clear();
+    const unsigned depth = static_cast<unsigned>(max_depth - levels_up);
+    bool too_many = false;
+    for (auto it = tree_->begin_leafs(depth), end = tree_->end_leafs(); it != end; ++it) {
+      if (!tree_->isNodeOccupied(*it)) continue;
+      if (out.centres_mm.size() == max_cubes) {
+        too_many = true;
+        break;
+      }
+      const octomap::point3d c = it.getCoordinate();
+      out.centres_mm.emplace_back(c.x(), c.y(), c.z());
+    }
+    out.edge_mm = resolution_mm_ * std::ldexp(1.0, levels_up);
+    if (!too_many) break;
+  }
+  return out;
+}
+
 void PrintedVolume::save_bt(const std::string& path) {
   tree();
   if (!tree_->writeBinary(path)) {

@@ -159,7 +159,8 @@ SliceResult Slicer::plan(TriangleMesh mesh, const ProgressCallback& progress) co
       report_progress(progress, {"head review", 0.85, -1});
       HeadCheckOptions options = head_check_options(config_);
       options.save_volume_bt = save_volume_bt_;
-      collisions = check_head_collisions(result.toolpaths, *printer_, options);
+      options.volume_cube_mm = volume_cube_mm_;
+      collisions = check_head_collisions(result.toolpaths, *printer_, options, &result.printed_volume);
     }
     if (round == 0) first_collisions = collisions;
     const bool surfaces_hit = std::any_of(collisions.begin(), collisions.end(),

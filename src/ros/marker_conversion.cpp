@@ -163,6 +163,36 @@ visualization_msgs::MarkerArray ToToolpathMarkers(const nps::SliceResult& result
     if (!m.points.empty()) array.markers.push_back(std::move(m));
   }
 
+  // What the URDF head hit: the material touched (red) and the nozzle tip then (orange).
+  if (!result.head_collisions.empty()) {
+    visualization_msgs::Marker contacts = LineList(frame_id, stamp, "collisions", 0, 0.0015);
+    contacts.type = visualization_msgs::Marker::SPHERE_LIST;
+    contacts.scale.y = contacts.scale.z = contacts.scale.x;
+    contacts.color = Rgba(1.0f, 0.0f, 0.0f);
+    visualization_msgs::Marker tips = contacts;
+    tips.id = 1;
+    tips.scale.x = tips.scale.y = tips.scale.z = 0.0008;
+    tips.color = Rgba(1.0f, 0.5f, 0.0f);
+    for (const nps::HeadCollision& c : result.head_collisions) {
+      contacts.points.push_back(ToPoint(c.contact_mm));
+      for (const nps::Vec3& tip : c.all_tips_mm) tips.points.push_back(ToPoint(tip));
+    }
+    extrusion_points += contacts.points.size() + tips.points.size();
+    array.markers.push_back(std::move(contacts));
+    array.markers.push_back(std::move(tips));
+  }
+
+  // The printed volume the head review tested against, as cubes.
+  if (!result.printed_volume.centres_mm.empty()) {
+    visualization_msgs::Marker cubes = LineList(frame_id, stamp, "printed_volume", 0, 0.0);
+    cubes.type = visualization_msgs::Marker::CUBE_LIST;
+    cubes.scale.x = cubes.scale.y = cubes.scale.z = result.printed_volume.edge_mm * kMmToM;
+    cubes.color = Rgba(0.6f, 0.6f, 0.6f, 0.5f);
+    for (const nps::Vec3& c : result.printed_volume.centres_mm) cubes.points.push_back(ToPoint(c));
+    extrusion_points += cubes.points.size();
+    array.markers.push_back(std::move(cubes));
+  }
+
   // Travels last, decimated (every n-th segment) when the total would be too large.
   const std::size_t budget = max_points > extrusion_points ? max_points - extrusion_points : 0;
   std::size_t step = 1;

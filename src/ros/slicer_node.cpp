@@ -317,6 +317,8 @@ void SlicerNode::RunJob(const Slice::Request& request, const std::string& job_id
   ApplyMeshPose(request.mesh_pose, config);
   nps::Slicer slicer(config, package_dir);
   slicer.use_printer(RobotDescriptionPrinter());
+  // 1 mm cubes: enough to see what the head was tested against, small enough for rviz.
+  if (!request.skip_markers) slicer.keep_printed_volume(1.0);
 
   const std::string mesh_path = ResolveMeshPath(request.mesh_path);
   const std::string stem = mesh_path.empty() ? "mesh" : fs::path(mesh_path).stem().string();

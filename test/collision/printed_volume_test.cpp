@@ -99,5 +99,28 @@ TEST(PrintedVolume, SaveToAMissingFolderNamesThePath) {
                                           {"/nonexistent/folder/v.bt", "cannot be written"}));
 }
 
+TEST(PrintedVolume, DisplayCubesCoverTheBeadsAndGrowWhenThereWouldBeTooMany) {
+  PrintedVolume volume(0.25);
+  // A 20 mm long bead, 1 mm wide and 1 mm high, on the bed along X from (5, 5).
+  volume.add_extrusion(Vec3(5.0, 5.0, 1.0), Vec3(25.0, 5.0, 1.0), 1.0, 1.0);
+  const PrintedVolumeCubes cubes = volume.cubes(1.0, 100000);
+  EXPECT_DOUBLE_EQ(cubes.edge_mm, 1.0);
+  ASSERT_FALSE(cubes.centres_mm.empty());
+  for (const Vec3& c : cubes.centres_mm) {
+    // Every cube holds some of the bead: its centre is within half an edge of the bead's box.
+    EXPECT_GT(c.x(), 5.0 - 0.5);
+    EXPECT_LT(c.x(), 25.0 + 0.5);
+    EXPECT_NEAR(c.y(), 5.0, 0.5 + 0.5 + 1e-9);
+    EXPECT_GT(c.z(), -0.5);
+    EXPECT_LT(c.z(), 1.0 + 0.5);
+  }
+  // Cubes every 1 mm along a 20 mm bead: about 20 (more where the bead straddles cube borders).
+  EXPECT_GE(cubes.centres_mm.size(), 20u);
+  const PrintedVolumeCubes coarse = volume.cubes(1.0, 10);
+  EXPECT_GT(coarse.edge_mm, 1.0);
+  EXPECT_LE(coarse.centres_mm.size(), 10u);
+  EXPECT_TRUE(PrintedVolume(0.25).cubes(1.0, 10).centres_mm.empty());
+}
+
 }  // namespace
 }  // namespace nps

@@ -134,6 +134,28 @@ class MarkersTest(unittest.TestCase):
                 self.assertGreater(m.scale.x, 1e-4, m.ns)   # line width in m, not mm
                 self.assertLess(m.scale.x, 2e-3, m.ns)
 
+    def test_printed_volume_cubes_lie_where_the_part_is_printed(self):
+        self.assertIsNotNone(self.markers)
+        volumes = [m for m in self.markers.markers if m.ns == "printed_volume"]
+        self.assertEqual(len(volumes), 1, "expected one printed_volume marker")
+        cubes = volumes[0]
+        self.assertEqual(cubes.type, Marker.CUBE_LIST)
+        self.assertGreater(len(cubes.points), 10)
+        edge = cubes.scale.x
+        self.assertGreater(edge, 1e-4)  # metres: about 1 mm
+        self.assertLess(edge, 5e-3)
+        top = nonplanar_top_gcode_points(self.response.gcode_path)
+        lo = [min(p[i] for p in top) / 1000.0 for i in range(3)]
+        hi = [max(p[i] for p in top) / 1000.0 for i in range(3)]
+        margin = edge + 0.001  # a cube, and the perimeters beyond the top's infill
+        for c in cubes.points:
+            for i, v in enumerate((c.x, c.y)):
+                self.assertGreater(v, lo[i] - margin, "cube at %s is off the part" % c)
+                self.assertLess(v, hi[i] + margin, "cube at %s is off the part" % c)
+            self.assertLess(c.z, hi[2] + edge, "cube at %s is above the part's top" % c)
+        # The head review sees the material up to the top shells.
+        self.assertGreater(max(c.z for c in cubes.points) + edge, hi[2] - 0.001)
+
     def test_nonplanar_top_matches_gcode(self):
         self.assertIsNotNone(self.markers)
         cell = 1e-5

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "nonplanar_slicer/collision/printed_volume.hpp"
 #include "nonplanar_slicer/collision/printer_model.hpp"
 #include "nonplanar_slicer/toolpaths/extrusion_path.hpp"
 
@@ -19,6 +20,10 @@ struct HeadCheckOptions {
   double tip_clearance_height_mm = 0.3;
   bool check_travel = true;
   std::string save_volume_bt;  // when set, the printed volume is written there at the end
+  // > 0: check_head_collisions returns the printed volume, coarsened to cubes of about this
+  // edge (at most 'volume_max_cubes'), for display.
+  double volume_cube_mm = 0.0;
+  std::size_t volume_max_cubes = 200000;
 };
 
 struct HeadCollision {
@@ -38,8 +43,12 @@ struct HeadCollision {
 // it) against the material printed before. Planar paths and travels between them are not
 // tested: the head is above everything printed then. Returns every collision found (at most
 // one per path and link).
+// With options.volume_cube_mm > 0, 'volume_cubes' (when not null) receives the printed volume
+// the check saw: the material from just below the lowest nonplanar path up (the whole print
+// when options.save_volume_bt is set).
 std::vector<HeadCollision> check_head_collisions(const std::vector<LayerToolpaths>& layers,
                                                  const PrinterModel& printer,
-                                                 const HeadCheckOptions& options);
+                                                 const HeadCheckOptions& options,
+                                                 PrintedVolumeCubes* volume_cubes = nullptr);
 
 }  // namespace nps

@@ -12,6 +12,12 @@
 
 namespace nps {
 
+// The printed volume coarsened for display: occupied cubes of one edge length.
+struct PrintedVolumeCubes {
+  double edge_mm = 0.0;
+  std::vector<Vec3> centres_mm;
+};
+
 class PrintedVolume {
  public:
   // 'resolution_mm': the voxel edge. The tree works in millimetres.
@@ -34,6 +40,11 @@ class PrintedVolume {
   // tip zone during one query); inner nodes follow at once.
   void hide(const std::vector<octomap::OcTreeKey>& keys);
   void show_hidden();
+
+  // The occupied volume as cubes of the voxel edge times the power of two nearest
+  // 'edge_mm' (a cube is occupied when any voxel in it is), coarser still when there would be
+  // more than 'max_cubes'.
+  PrintedVolumeCubes cubes(double edge_mm, std::size_t max_cubes);
 
   // Writes the tree as a binary .bt file octovis can show; InputError when it cannot.
   void save_bt(const std::string& path);

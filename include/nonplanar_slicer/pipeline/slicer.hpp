@@ -43,6 +43,8 @@ struct SliceResult {
   // What the URDF head hit in the first review (the surfaces' reasons tell what was done).
   std::vector<HeadCollision> head_collisions;
   int head_review_rounds = 0;  // planning rounds the head review asked for
+  // The printed volume the head review saw, coarsened (empty unless keep_printed_volume()).
+  PrintedVolumeCubes printed_volume;
   GcodeStats gcode;
   double slicing_time_s = 0.0;
   std::vector<std::string> notes;  // what the user should know (repairs, ...)
@@ -70,6 +72,9 @@ class Slicer {
   void use_printer(std::shared_ptr<const PrinterModel> printer);
   // The printhead the URDF check uses (null when the cone alone judges).
   const std::shared_ptr<const PrinterModel>& printer() const { return printer_; }
+  // Keeps the head review's printed volume in SliceResult::printed_volume as cubes of about
+  // 'cube_mm' (for display; 0: not kept, the default).
+  void keep_printed_volume(double cube_mm) { volume_cube_mm_ = cube_mm; }
   // Writes the printed volume of the head review to 'path' (.bt, for octovis) on each plan.
   void save_printed_volume(const std::string& path) { save_volume_bt_ = path; }
 
@@ -91,6 +96,7 @@ class Slicer {
   PrintConfig config_;
   std::shared_ptr<const PrinterModel> printer_;  // null when the cone alone judges
   std::string save_volume_bt_;
+  double volume_cube_mm_ = 0.0;
 };
 
 // Reads 'mesh_path', slices it with 'config' and writes 'gcode_path': what the CLI and the

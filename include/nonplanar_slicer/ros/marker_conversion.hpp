@@ -21,8 +21,11 @@ std::string FeatureNamespace(const nps::ExtrusionPath& path);
 // LINE_LIST per layer and feature (ns = feature, id = layer index, scale.x = line width in m),
 // one LINE_LIST per layer of travels (ns "travel": straight segments from each path's end to
 // the next path's start), and one LINE_LIST per candidate surface (ns "surfaces", id = surface
-// id; the projection's edges at z_max; green accepted, yellow clipped, red rejected). When the
-// points would exceed 'max_points', travels are decimated first, then dropped.
+// id; the projection's edges at z_max; green accepted, yellow clipped, red rejected), the URDF
+// head's collisions (ns "collisions": SPHERE_LIST id 0 of the material points hit, id 1 of the
+// nozzle positions that hit) and the printed volume of the head review (ns "printed_volume":
+// one CUBE_LIST). When the points would exceed 'max_points', travels are decimated first, then
+// dropped.
 visualization_msgs::MarkerArray ToToolpathMarkers(const nps::SliceResult& result,
                                                   const std::string& frame_id,
                                                   const ros::Time& stamp,
