@@ -123,6 +123,11 @@ std::string default_package_dir() {
   return NPS_PACKAGE_DIR;
 }
 
+std::string printhead_urdf_path(const PrintConfig& config, const std::string& package_dir) {
+  const std::string& urdf = config.printhead_urdf;
+  return !urdf.empty() && urdf[0] == '/' ? urdf : package_dir + "/" + urdf;
+}
+
 struct Slicer::HeadCuts {
   std::map<int, HeadCut> by_surface;
 };
@@ -130,9 +135,8 @@ struct Slicer::HeadCuts {
 Slicer::Slicer(PrintConfig config, const std::string& package_dir) : config_(std::move(config)) {
   validate(config_);
   if (config_.nonplanar_layers && config_.collision_model != CollisionModel::Cone) {
-    const std::string& urdf = config_.printhead_urdf;
-    const std::string path = !urdf.empty() && urdf[0] == '/' ? urdf : package_dir + "/" + urdf;
-    printer_ = std::make_shared<PrinterModel>(PrinterModel::from_urdf_file(path, package_dir));
+    printer_ = std::make_shared<PrinterModel>(
+        PrinterModel::from_urdf_file(printhead_urdf_path(config_, package_dir), package_dir));
   }
 }
 

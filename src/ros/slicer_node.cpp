@@ -128,9 +128,8 @@ SlicerNode::SlicerNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
         nps::PrintConfig config =
             nps::load_profile(nps::resolve_profile_path(default_profile_, package_dir + "/config/printers"));
         if (!printhead_urdf_.empty()) config.printhead_urdf = printhead_urdf_;
-        const std::string& urdf = config.printhead_urdf;
-        printer = std::make_shared<nps::PrinterModel>(nps::PrinterModel::from_urdf_file(
-            !urdf.empty() && urdf[0] == '/' ? urdf : package_dir + "/" + urdf, package_dir));
+        printer = std::make_shared<nps::PrinterModel>(
+            nps::PrinterModel::from_urdf_file(nps::printhead_urdf_path(config, package_dir), package_dir));
       }
     } catch (const std::exception& e) {
       ROS_ERROR("slicer_node: ~head_joint_states needs the printer's URDF: %s", e.what());

@@ -56,6 +56,9 @@ void place_part(TriangleMesh& mesh, const PrintConfig& config);
 
 // Where the package's files (config/, urdf/) are: $NPS_SHARE_DIR, else the source tree built.
 std::string default_package_dir();
+// The printhead URDF 'config' names, as a path: absolute ones as they are, others below
+// 'package_dir'.
+std::string printhead_urdf_path(const PrintConfig& config, const std::string& package_dir);
 
 class Slicer {
  public:
