@@ -144,6 +144,17 @@ add_executable(slicer_node src/ros/slicer_node_main.cpp)
 target_link_libraries(slicer_node PRIVATE nps_ros)
 set_target_properties(slicer_node PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS slicer_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-# The rostests (test/ros/slice_service.test, test/ros/markers.test, test/ros/slice_action.test) run
-# from scripts/test, after ctest.
+
+# printer_driver_node: /printer/gcode -> Marlin host protocol -> serial port; stream_gcode: streams a
+# file to it. The driver module (nps_driver) needs none of the slicer.
+target_link_libraries(nps_ros PUBLIC nps_driver)
+add_executable(printer_driver_node src/ros/printer_driver_main.cpp)
+add_executable(stream_gcode src/ros/stream_gcode_main.cpp)
+foreach(driver_program printer_driver_node stream_gcode)
+  target_link_libraries(${driver_program} PRIVATE nps_ros nps_driver)
+  set_target_properties(${driver_program} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+endforeach()
+install(TARGETS printer_driver_node stream_gcode RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# The rostests (test/ros/slice_service.test, test/ros/markers.test, test/ros/slice_action.test and
+# the printer_*.test of the driver) run from scripts/test, after ctest.
 # --- end ROS node ---
