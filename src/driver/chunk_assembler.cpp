@@ -110,6 +110,8 @@ std::optional<JobLine> ChunkAssembler::take_line() {
 
 bool ChunkAssembler::has_line() const { return !ready_.empty(); }
 
+const std::string& ChunkAssembler::peek_line() const { return ready_.front().lines[taken_of_front_]; }
+
 void ChunkAssembler::close_job() {
   if (!job_open_) return;
   closed_jobs_.insert(job_id_);

@@ -13,6 +13,7 @@
 #include <sensor_msgs/JointState.h>
 
 #include "nonplanar_slicer/common/error.hpp"
+#include "nonplanar_slicer/driver/gcode_line.hpp"
 
 namespace nonplanar_slicer {
 namespace {
@@ -353,6 +354,14 @@ void PrinterDriverNode::ReadFromPort(double timeout_s) {
 void PrinterDriverNode::FeedHost(double) {
   if (!job_started_) return;
   while (host_.queued_lines() < feed_limit_ && assembler_.has_line()) {
+    // The host pauses the job the moment it is given a line it cannot send; hold such a line back
+    // until every line before it is printed, so the print stops exactly there.
+    if (host_.queued_lines() > 0 &&
+        !driver::check_host_command(driver::strip_gcode_comment(assembler_.peek_line()),
+                                    options_.host.max_numbered_length)
+             .empty()) {
+      break;
+    }
     driver::JobLine line = *assembler_.take_line();
     // The host names lines in its errors by the number it is given: 1-based, as an editor counts.
     const std::string error = host_.enqueue(line.text, line.job_line + 1);

@@ -93,6 +93,7 @@ TEST(ChunkAssembler, HoldsEarlyChunksAndReportsThem) {
   EXPECT_EQ(assembler.accept(make_chunk("a", 0, 10)).kind, Kind::Accepted);
   EXPECT_EQ(assembler.next_seq(), 3u);
   EXPECT_TRUE(assembler.held_seqs().empty());
+  EXPECT_EQ(assembler.peek_line(), "L0");
   EXPECT_EQ(take_all(assembler).front(), "L0");
 }
 

@@ -58,6 +58,8 @@ class ChunkAssembler {
   // The next line in job order, or nothing when the next chunk has not arrived (or the job is over).
   std::optional<JobLine> take_line();
   bool has_line() const;
+  // The line take_line() gives next (has_line() must be true).
+  const std::string& peek_line() const;
 
   // Ends the current job (done, cancelled or halted): drops what it held. The next chunk of a new
   // job id starts that job.
