@@ -1,0 +1,29 @@
+// PrinterStatistics: what the virtual printer counted, written as JSON when it exits.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace nps::virtual_printer {
+
+struct PrinterStatistics {
+  std::uint64_t lines_executed = 0;       // commands run (and logged), M110 and M112 included
+  std::uint64_t bytes_received = 0;
+  std::uint64_t bytes_sent = 0;
+  std::uint64_t oks_sent = 0;
+  std::uint64_t duplicates_refused = 0;   // numbered lines already executed, refused
+  std::uint64_t out_of_order_refused = 0; // numbered lines past the next one, refused
+  std::uint64_t checksum_errors = 0;      // real mismatches and missing checksums (not injected)
+  std::uint64_t injected_checksum_errors = 0;
+  std::uint64_t injected_lost_oks = 0;
+  std::uint64_t injected_busy_periods = 0;
+  std::uint64_t injected_disconnects = 0;
+  bool halted = false;
+
+  std::string to_json(double seconds) const;
+};
+
+// Writes 'statistics' to 'path'; throws std::runtime_error naming the path on failure.
+void write_statistics(const std::string& path, const PrinterStatistics& statistics, double seconds);
+
+}  // namespace nps::virtual_printer
