@@ -422,7 +422,6 @@ TEST_F(VirtualPrinter, ReadsNoFasterThanTheBaudRateAllows) {
   ASSERT_EQ(oks, 32u);
   const double bytes_per_s = burst.size() / elapsed_s;
   // Generous: 10 % above baud/10 plus the pacer's 16-byte burst over the whole transfer.
-  std::printf("pacing: %zu bytes in %.3f s = %.1f B/s\n", burst.size(), elapsed_s, bytes_per_s);
   EXPECT_LE(bytes_per_s, 960.0 * 1.1 + 16.0 / elapsed_s) << burst.size() << " bytes in " << elapsed_s << " s";
 }
 
