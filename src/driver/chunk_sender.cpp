@@ -34,9 +34,18 @@ void ChunkSender::on_status(const StreamStatus& status) {
   status_ = status;
   waiting_for_job_.clear();
   if (status.job_id != job_id_) {
+    if (driver_knew_job_) {
+      // The driver took chunks of this job and now names another or none: it restarted or dropped
+      // the job. Sending it again from chunk 0 would print the start a second time.
+      failure_ = "the driver no longer knows job '" + job_id_ + "' (it now reports " +
+                 (status.job_id.empty() ? std::string("no job") : "job '" + status.job_id + "'") + ", " +
+                 status.state + "); was it restarted?";
+      return;
+    }
     if (!takes_new_job(status.state)) waiting_for_job_ = status.job_id;
     return;
   }
+  driver_knew_job_ = true;
   const bool sent_any = std::any_of(sent_at_.begin(), sent_at_.end(), [](const auto& t) { return t.has_value(); });
   if (!sent_any && (status.state == "done" || status.state == "cancelled")) {
     // The driver ended a job of this id before we sent anything: it would refuse it again.

@@ -348,6 +348,12 @@ void PrinterDriverNode::ReadFromPort(double timeout_s) {
     host_.on_printer_line(line, now);
   }
   partial_line_.erase(0, begin);
+  // A printer that never ends its line (noise on the wire) must not grow the buffer without end.
+  constexpr std::size_t kLongestReply = 4096;
+  if (partial_line_.size() > kLongestReply) {
+    host_.on_printer_line(partial_line_, now);
+    partial_line_.clear();
+  }
   HandleHostEvents();
 }
 

@@ -131,6 +131,9 @@ int main(int argc, char** argv) {
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
-  std::fprintf(stderr, "stream_gcode: interrupted before job '%s' was done\n", parsed.job_id.c_str());
+  std::fprintf(stderr,
+               "stream_gcode: interrupted before job '%s' was done; the driver keeps printing what it has "
+               "and waits for the rest: call /printer/cancel to drop the job\n",
+               parsed.job_id.c_str());
   return 1;
 }

@@ -114,6 +114,17 @@ TEST(ChunkSender, AJobIdTheDriverAlreadyEndedFails) {
   EXPECT_NE(sender.failure()->find("new job id"), std::string::npos) << *sender.failure();
 }
 
+TEST(ChunkSender, ADriverThatForgotTheJobIsAFailureNotARestart) {
+  ChunkSender sender("job", numbered_lines(100), 2, 1.0);
+  sender.on_status(status_of("", "idle", 0, 4));
+  sender.seqs_to_send(0.0);
+  sender.on_status(status_of("job", "printing", 2, 4));
+  sender.on_status(status_of("", "idle", 0, 8));  // the driver was restarted
+  ASSERT_TRUE(sender.failure().has_value());
+  EXPECT_NE(sender.failure()->find("no longer knows job 'job'"), std::string::npos) << *sender.failure();
+  EXPECT_TRUE(sender.seqs_to_send(10.0).empty()) << "chunk 0 must not be sent again";
+}
+
 // Sender and assembler over a link that drops chunks and statuses; the printer takes a few lines per
 // tick. Every line must come out once, in order, and the assembler must never refuse a chunk.
 TEST(ChunkSender, WithTheAssemblerOverALossyLinkEveryLineArrivesOnceInOrder) {

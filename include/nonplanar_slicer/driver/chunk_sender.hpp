@@ -25,7 +25,8 @@ struct StreamStatus {
 // Cuts one job into chunks and decides, each time it is asked, which to send. It sends nothing
 // before it has seen a status; while the driver is busy with another job it waits; it never sends a
 // seq at or beyond next_seq + room; a chunk sent and still neither received (below next_seq) nor
-// held after 'resend_after_s' is sent again.
+// held after 'resend_after_s' is sent again. Once the driver has named the job, a status without
+// it means the driver lost it (restarted): that is a failure, not a reason to start over.
 class ChunkSender {
  public:
   // 'chunk_lines' (at least 1) lines per chunk; 'lines' is the job's G-code, one line per entry.
@@ -59,6 +60,7 @@ class ChunkSender {
   bool done_ = false;
   std::optional<std::string> failure_;
   std::string waiting_for_job_;
+  bool driver_knew_job_ = false;  // a status named this job
 };
 
 }  // namespace nps::driver
