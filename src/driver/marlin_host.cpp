@@ -322,6 +322,8 @@ void MarlinHost::check_reply_timeout(std::string& out, double now_s) {
   replied_since_timeout_ = false;
   last_progress_s_ = now_s;
   if (renumbering_) {
+    // Any M110's ok will do now; older writes could keep the count behind for ever.
+    awaiting_reply_.clear();
     renumbering_ = false;
     renumber_to_ = renumber_value_;
     add_event(HostEvent::Kind::Warning, "no reply from the printer for " + seconds_text(limit) +

@@ -543,6 +543,21 @@ TEST(MarlinHost, AResentLineGarbledAgainIsResentAgain) {
   EXPECT_EQ(again[0], numbered_gcode_line(1, "G1 X1"));
 }
 
+TEST(MarlinHost, AStartBeforeTheFirstLineIsHarmlessAndALostM110OkIsSentAgain) {
+  MarlinHost host;
+  host.start_job(0);
+  host.enqueue("G1 X1", 1);
+  EXPECT_EQ(host.take_output(0), "M110 N0\n");
+  host.on_printer_line("start", 0.1);  // the printer greets the first bytes it sees
+  host.on_printer_line("echo:Marlin 2.1", 0.1);
+  EXPECT_EQ(host.state(), HostState::Printing);
+  EXPECT_EQ(host.take_output(3), "");
+  EXPECT_EQ(host.take_output(5.2), "M110 N0\n") << "its ok never came";
+  host.on_printer_line("ok", 5.3);
+  EXPECT_EQ(lines_of(host.take_output(5.3)), std::vector<std::string>{numbered_gcode_line(1, "G1 X1")});
+  EXPECT_EQ(count_kind(host.take_events(), HostEvent::Kind::PrinterRestarted), 0u);
+}
+
 TEST(MarlinHost, ResendPastTheAcknowledgedLinesMeansThePrinterHasThem) {
   MarlinHost host = host_after_handshake({"G1 X1", "G1 X2", "G1 X3", "G1 X4"});
   host.take_output(0);
