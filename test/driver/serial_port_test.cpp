@@ -4,14 +4,21 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <pty.h>
+#include <signal.h>
+#include <sys/wait.h>
 #include <termios.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <memory>
+#include <sstream>
 #include <string>
+#include <vector>
 
+#include "nonplanar_slicer/driver/gcode_line.hpp"
+#include "nonplanar_slicer/driver/marlin_host.hpp"
 #include "nonplanar_slicer/driver/serial_port.hpp"
 
 namespace nps::driver {
@@ -148,6 +155,139 @@ TEST(SerialPort, AFileThatIsNotATerminalIsRefused) {
 TEST(SerialPort, BaudRateZeroIsRefused) {
   PseudoTerminal printer;
   EXPECT_THROW(SerialPort(printer.path(), 0), std::runtime_error);
+}
+
+// The virtual printer program, started with 'arguments'; stopped (and its log flushed) by stop().
+class VirtualPrinterProcess {
+ public:
+  explicit VirtualPrinterProcess(const std::vector<std::string>& arguments) {
+    int out[2];
+    if (pipe(out) != 0) throw std::runtime_error("pipe failed");
+    pid_ = fork();
+    if (pid_ == 0) {
+      dup2(out[1], STDOUT_FILENO);
+      ::close(out[0]);
+      ::close(out[1]);
+      std::vector<char*> argv{const_cast<char*>(NPS_VIRTUAL_PRINTER)};
+      for (const std::string& argument : arguments) argv.push_back(const_cast<char*>(argument.c_str()));
+      argv.push_back(nullptr);
+      execv(argv[0], argv.data());
+      _exit(127);
+    }
+    ::close(out[1]);
+    stdout_ = fdopen(out[0], "r");
+    char line[512] = {};
+    if (!stdout_ || !fgets(line, sizeof line, stdout_)) throw std::runtime_error("the virtual printer did not start");
+    ready_line_ = line;
+  }
+  ~VirtualPrinterProcess() { stop(); }
+  void stop() {
+    if (pid_ > 0) {
+      kill(pid_, SIGTERM);
+      int status = 0;
+      waitpid(pid_, &status, 0);
+      pid_ = -1;
+    }
+    if (stdout_) fclose(stdout_);
+    stdout_ = nullptr;
+  }
+  const std::string& ready_line() const { return ready_line_; }
+
+ private:
+  pid_t pid_ = -1;
+  FILE* stdout_ = nullptr;
+  std::string ready_line_;
+};
+
+double seconds_now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+struct PrintOutcome {
+  HostState state;
+  int disconnections = 0;
+};
+
+// What a driver does: MarlinHost's output to the port, the port's lines to MarlinHost, and the
+// port reopened when it went away.
+PrintOutcome print_through_port(MarlinHost& host, const std::string& link, const std::vector<std::string>& job) {
+  PrintOutcome outcome;
+  std::unique_ptr<SerialPort> port = std::make_unique<SerialPort>(link, 250000);
+  double now = seconds_now();
+  host.start_job(now);
+  for (std::size_t i = 0; i < job.size(); ++i) host.enqueue(job[i], static_cast<std::uint32_t>(i + 1));
+  host.end_of_job();
+  std::string partial_line;
+  const double give_up = now + 120;
+  while (host.state() != HostState::Done && now < give_up) {
+    now = seconds_now();
+    if (!port) {
+      try {
+        port = std::make_unique<SerialPort>(link, 250000);
+        host.on_reconnect(now);
+      } catch (const std::runtime_error&) {
+        usleep(50000);  // not back yet
+      }
+      continue;
+    }
+    try {
+      const std::string output = host.take_output(now);
+      if (!output.empty()) port->write_all(output, 2.0);
+      partial_line += port->read_some(0.01);
+    } catch (const SerialDisconnected&) {
+      port.reset();
+      partial_line.clear();
+      host.on_disconnect(now);
+      ++outcome.disconnections;
+      continue;
+    }
+    for (std::size_t end; (end = partial_line.find('\n')) != std::string::npos;) {
+      host.on_printer_line(partial_line.substr(0, end), seconds_now());
+      partial_line.erase(0, end + 1);
+    }
+  }
+  outcome.state = host.state();
+  return outcome;
+}
+
+std::vector<std::string> file_lines(const std::string& path) {
+  std::vector<std::string> lines;
+  std::ifstream in(path);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+TEST(SerialPort, HostAndPortPrintEveryLineOnceThroughTheVirtualPrinterDespiteFaultsAndADisconnect) {
+  std::vector<std::string> job = {"; a job with comments", "G28", "G92 E0"};
+  for (int i = 0; i < 600; ++i) {
+    job.push_back("G1 X" + std::to_string(i % 97) + " Y" + std::to_string(i % 89) + " E" + std::to_string(i) +
+                  " ; move " + std::to_string(i));
+  }
+  std::vector<std::string> expected = {"M110 N0"};
+  for (const std::string& line : job) {
+    if (!strip_gcode_comment(line).empty()) expected.push_back(strip_gcode_comment(line));
+  }
+  for (const bool advanced : {false, true}) {
+    SCOPED_TRACE(advanced ? "advanced ok" : "plain ok");
+    const std::string link = ::testing::TempDir() + "nps_serial_port_test_printer";
+    const std::string log = ::testing::TempDir() + "nps_serial_port_test.log";
+    std::vector<std::string> arguments = {"--link", link, "--log", log, "--seed", "5",
+                                          "--checksum-error-rate", "0.02", "--lost-ok-rate", "0.02",
+                                          "--busy-rate", "0.003", "--busy-seconds", "1.2", "--busy-interval", "0.4",
+                                          "--disconnect-at-line", "300", "--reconnect-after", "0.5"};
+    if (advanced) arguments.push_back("--advanced-ok");
+    VirtualPrinterProcess printer(arguments);
+    ASSERT_EQ(printer.ready_line(), "ready " + link + "\n");
+    MarlinHostOptions options;
+    options.reply_timeout_s = 1.0;  // over the busy interval, as Marlin's 2 s keep-alive is under 5 s
+    MarlinHost host(options);
+    const PrintOutcome outcome = print_through_port(host, link, job);
+    EXPECT_EQ(outcome.state, HostState::Done) << to_string(outcome.state);
+    EXPECT_EQ(outcome.disconnections, 1);
+    printer.stop();
+    EXPECT_EQ(file_lines(log), expected) << "the printer must execute every command once, in order";
+    std::remove(log.c_str());
+  }
 }
 
 }  // namespace
