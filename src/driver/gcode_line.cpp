@@ -58,7 +58,8 @@ std::string check_host_command(std::string_view command, std::size_t max_numbere
   }
   const std::size_t length = numbered_gcode_line(line_number, command).size();
   if (length > max_numbered_length) {
-    return "line is " + std::to_string(length) + " bytes with its number and checksum, Marlin accepts at most " +
+    return "line is " + std::to_string(length) +
+           " bytes with its number and checksum, Marlin accepts at most " +
            std::to_string(max_numbered_length);
   }
   return "";

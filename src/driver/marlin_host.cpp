@@ -73,8 +73,7 @@ void MarlinHost::start_job(double now_s) {
 std::string MarlinHost::enqueue(std::string_view raw_line, std::uint32_t job_line) {
   const std::string where = "job line " + std::to_string(job_line) + ": ";
   if (!job_running()) {
-    return where + "no job is running (call start_job first; the job may be " +
-           to_string(effective_state()) + ")";
+    return where + "no job is running (call start_job first; the host is " + to_string(effective_state()) + ")";
   }
   std::string command = strip_gcode_comment(raw_line);
   std::string problem;
@@ -210,13 +209,15 @@ std::optional<MarlinHost::Write> MarlinHost::forget_oldest_reply() {
 // lines have come or were lost: they can no longer be awaited. (A line written again may still
 // draw a refusal, so those writes stay.)
 void MarlinHost::forget_replies_of_executed_lines(std::uint32_t n) {
-  awaiting_reply_.erase(std::remove_if(awaiting_reply_.begin(), awaiting_reply_.end(),
-                                       [n](const Write& write) { return write.first && write.n != 0 && write.n <= n; }),
-                        awaiting_reply_.end());
+  awaiting_reply_.erase(
+      std::remove_if(awaiting_reply_.begin(), awaiting_reply_.end(),
+                     [n](const Write& write) { return write.first && write.n != 0 && write.n <= n; }),
+      awaiting_reply_.end());
 }
 
 void MarlinHost::on_resend(std::uint32_t wanted) {
-  if (resend_requested_ && !refused_write_forgotten_) forget_oldest_reply();  // the last refusal's ok was lost
+  // A second request before an ok: the last refusal's ok was lost.
+  if (resend_requested_ && !refused_write_forgotten_) forget_oldest_reply();
   resend_requested_ = true;
   refused_write_forgotten_ = false;
   const bool out_of_order = refused_out_of_order_;
@@ -242,7 +243,8 @@ void MarlinHost::on_resend(std::uint32_t wanted) {
   // request, and rewinding for each would send the same lines again and again.
   // When the printer says the refused line was out of order, the refused write did not carry
   // 'wanted', so any write of it still awaited is on its way.
-  const auto first_after_refused = awaiting_reply_.begin() + (awaiting_reply_.empty() || out_of_order ? 0 : 1);
+  const auto first_after_refused =
+      awaiting_reply_.begin() + (awaiting_reply_.empty() || out_of_order ? 0 : 1);
   const bool wanted_on_its_way = std::any_of(first_after_refused, awaiting_reply_.end(),
                                              [wanted](const Write& write) { return write.n == wanted; });
   if (!wanted_on_its_way) cursor_ = wanted;
@@ -297,8 +299,8 @@ void MarlinHost::finish_blank_and_confirmed_lines() {
   }
   if (job_ended_ && unfinished_.empty() && state_ == HostState::Printing && !renumbering_) {
     state_ = HostState::Done;
-    add_event(HostEvent::Kind::Done, "all " + std::to_string(acknowledged_job_lines_) +
-                                         " job lines are acknowledged");
+    add_event(HostEvent::Kind::Done,
+              "all " + std::to_string(acknowledged_job_lines_) + " job lines are acknowledged");
   }
 }
 
@@ -314,9 +316,10 @@ void MarlinHost::check_reply_timeout(std::string& out, double now_s) {
   if (!replied_since_timeout_) {
     refused_write_forgotten_ = resend_requested_;
     const std::uint64_t lost_before = timeout_serial_;
-    awaiting_reply_.erase(std::remove_if(awaiting_reply_.begin(), awaiting_reply_.end(),
-                                         [lost_before](const Write& write) { return write.serial < lost_before; }),
-                          awaiting_reply_.end());
+    awaiting_reply_.erase(
+        std::remove_if(awaiting_reply_.begin(), awaiting_reply_.end(),
+                       [lost_before](const Write& write) { return write.serial < lost_before; }),
+        awaiting_reply_.end());
   }
   timeout_serial_ = next_serial_;
   replied_since_timeout_ = false;
@@ -327,7 +330,8 @@ void MarlinHost::check_reply_timeout(std::string& out, double now_s) {
     renumbering_ = false;
     renumber_to_ = renumber_value_;
     add_event(HostEvent::Kind::Warning, "no reply from the printer for " + seconds_text(limit) +
-                                            " s: sending M110 N" + std::to_string(renumber_value_) + " again");
+                                            " s: sending M110 N" + std::to_string(renumber_value_) +
+                                            " again");
     return;
   }
   if (confirmed_ >= highest_sent_) {
@@ -445,7 +449,9 @@ bool MarlinHost::job_active() const {
   return state == HostState::Printing || state == HostState::Paused;
 }
 
-bool MarlinHost::job_running() const { return job_active() && !job_ended_; }
+bool MarlinHost::job_running() const {
+  return job_active() && !job_ended_;
+}
 
 void MarlinHost::fail(const std::string& message) {
   add_event(HostEvent::Kind::Error, message);

@@ -19,7 +19,8 @@ std::string_view trim(std::string_view text) {
 bool starts_with_no_case(std::string_view text, std::string_view prefix) {
   if (text.size() < prefix.size()) return false;
   for (std::size_t i = 0; i < prefix.size(); ++i) {
-    if (std::tolower(static_cast<unsigned char>(text[i])) != std::tolower(static_cast<unsigned char>(prefix[i])))
+    if (std::tolower(static_cast<unsigned char>(text[i])) !=
+        std::tolower(static_cast<unsigned char>(prefix[i])))
       return false;
   }
   return true;
@@ -46,8 +47,7 @@ std::optional<std::uint32_t> parse_resend(std::string_view line) {
   std::string_view rest;
   if (starts_with_no_case(line, "resend")) {
     rest = line.substr(6);
-  } else if (starts_with_no_case(line, "rs") && line.size() > 2 &&
-             (line[2] == ' ' || line[2] == ':')) {
+  } else if (starts_with_no_case(line, "rs") && line.size() > 2 && (line[2] == ' ' || line[2] == ':')) {
     rest = line.substr(2);
   } else {
     return std::nullopt;

@@ -36,7 +36,9 @@ speed_t standard_speed(unsigned baud) {
   }
 }
 
-bool means_device_gone(int error) { return error == EIO || error == ENXIO || error == ENODEV || error == EPIPE; }
+bool means_device_gone(int error) {
+  return error == EIO || error == ENXIO || error == ENODEV || error == EPIPE;
+}
 
 int milliseconds(double seconds) {
   return seconds <= 0 ? 0 : static_cast<int>(std::ceil(std::min(seconds, 1e6) * 1000.0));
@@ -46,7 +48,8 @@ int milliseconds(double seconds) {
 
 SerialPort::SerialPort(const std::string& path, unsigned baud) : path_(path) {
   const std::string where = "serial port " + path;
-  if (baud == 0) throw std::runtime_error("cannot open " + where + ": baud rate 0 (give a rate such as 250000)");
+  if (baud == 0)
+    throw std::runtime_error("cannot open " + where + ": baud rate 0 (give a rate such as 250000)");
   fd_ = ::open(path.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
   if (fd_ < 0) throw std::runtime_error("cannot open " + where + ": " + std::strerror(errno));
   const auto fail = [&](const std::string& what) {
@@ -84,7 +87,8 @@ std::string SerialPort::read_some(double timeout_s) {
   do {
     ready = ::poll(&request, 1, milliseconds(timeout_s));
   } while (ready < 0 && errno == EINTR);
-  if (ready < 0) throw std::runtime_error("cannot wait for serial port " + path_ + ": " + std::strerror(errno));
+  if (ready < 0)
+    throw std::runtime_error("cannot wait for serial port " + path_ + ": " + std::strerror(errno));
   if (ready == 0) return "";
   if (!(request.revents & POLLIN) && (request.revents & (POLLHUP | POLLERR | POLLNVAL))) {
     throw SerialDisconnected("serial port " + path_ + " went away (hang-up)");

@@ -1,9 +1,9 @@
 // Tests of the host's line handling: comments stripped, Marlin's checksum, the send check's words.
+#include "nonplanar_slicer/driver/gcode_line.hpp"
+
 #include <gtest/gtest.h>
 
 #include <string>
-
-#include "nonplanar_slicer/driver/gcode_line.hpp"
 
 namespace nps::driver {
 namespace {
@@ -49,16 +49,20 @@ TEST(GcodeLine, LengthLimitCountsTheNumberAndChecksum) {
 }
 
 TEST(GcodeLine, RefusesNonAsciiAndControlBytesNamingByteAndColumn) {
-  EXPECT_EQ(check_host_command("M117 Gr\xC3\xBC\xC3\x9F" "e"),
+  EXPECT_EQ(check_host_command("M117 Gr\xC3\xBC\xC3\x9F"
+                               "e"),
             "byte 0xC3 at column 8 is not printable ASCII (Marlin reads only bytes 0x20 to 0x7E)");
-  EXPECT_NE(check_host_command("M117 a\x01" "b").find("byte 0x01 at column 7"), std::string::npos);
+  EXPECT_NE(check_host_command("M117 a\x01"
+                               "b")
+                .find("byte 0x01 at column 7"),
+            std::string::npos);
   EXPECT_NE(check_host_command("G1 X1*5").find("'*' at column 6"), std::string::npos);
   EXPECT_EQ(check_host_command("G1 X10 Y20 E0.5 F1800"), "");
 }
 
 TEST(GcodeLine, KnowsWhichCommandsRunLong) {
-  for (const char* command : {"G28", "G28 X Y", "G29", "M109 S210", "M190 S60", "M400", "G4 P500", "M303 E0",
-                              "M600", "g28"}) {
+  for (const char* command :
+       {"G28", "G28 X Y", "G29", "M109 S210", "M190 S60", "M400", "G4 P500", "M303 E0", "M600", "g28"}) {
     EXPECT_TRUE(is_long_running_command(command)) << command;
   }
   for (const char* command : {"G1 X1", "G2", "M104 S200", "M1090", "G280", "G28.1", "M", "", "T0"}) {

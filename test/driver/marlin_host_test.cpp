@@ -1,4 +1,6 @@
 // Tests of MarlinHost against a small simulated Marlin: exactly once and in order, whatever the link does.
+#include "nonplanar_slicer/driver/marlin_host.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,7 +13,6 @@
 #include <vector>
 
 #include "nonplanar_slicer/driver/gcode_line.hpp"
-#include "nonplanar_slicer/driver/marlin_host.hpp"
 
 namespace nps::driver {
 namespace {
@@ -22,11 +23,11 @@ namespace {
 class SimulatedMarlin {
  public:
   bool advanced_ok = false;
-  std::map<std::uint32_t, int> garble_receipts;  // line number -> how many receipts arrive garbled
-  std::set<std::uint32_t> lose_ok_of;            // executed line numbers whose ok is lost
-  std::set<std::uint32_t> lose_refusal_ok_of;    // refused line numbers whose ok is lost (first time)
+  std::map<std::uint32_t, int> garble_receipts;    // line number -> how many receipts arrive garbled
+  std::set<std::uint32_t> lose_ok_of;              // executed line numbers whose ok is lost
+  std::set<std::uint32_t> lose_refusal_ok_of;      // refused line numbers whose ok is lost (first time)
   std::map<std::uint32_t, int> busy_steps_before;  // line number -> steps of "busy" before executing
-  double garble_rate = 0;     // random faults, reproducible through 'random'
+  double garble_rate = 0;                          // random faults, reproducible through 'random'
   double lose_ok_rate = 0;
   double stall_rate = 0;  // goes silent, as a slow command without keep-alives does
   int stall_steps = 0;
@@ -93,7 +94,9 @@ class SimulatedMarlin {
   std::uint32_t last_line() const { return last_; }
 
  private:
-  std::size_t lines_waiting() const { return static_cast<std::size_t>(std::count(input_.begin(), input_.end(), '\n')); }
+  std::size_t lines_waiting() const {
+    return static_cast<std::size_t>(std::count(input_.begin(), input_.end(), '\n'));
+  }
 
   void read_line(const std::string& line) {
     if (line.empty() || line[0] != 'N') {
@@ -157,8 +160,8 @@ class SimulatedMarlin {
 
 // A job with comments, blank lines and long-running commands; job lines count from 1.
 std::vector<std::string> make_job(int moves) {
-  std::vector<std::string> job = {";FLAVOR:Marlin", "M140 S60", "M190 S60 ; wait for the bed", "G28",
-                                  "", "M109 S210", "G92 E0"};
+  std::vector<std::string> job = {";FLAVOR:Marlin", "M140 S60", "M190 S60 ; wait for the bed", "G28", "",
+                                  "M109 S210",      "G92 E0"};
   for (int i = 0; i < moves; ++i) {
     if (i % 25 == 0) job.push_back(";LAYER_CHANGE");
     std::ostringstream move;
@@ -210,8 +213,8 @@ std::vector<HostEvent> run(MarlinHost& host, SimulatedMarlin& printer, const std
 }
 
 std::size_t count_kind(const std::vector<HostEvent>& events, HostEvent::Kind kind) {
-  return static_cast<std::size_t>(
-      std::count_if(events.begin(), events.end(), [kind](const HostEvent& event) { return event.kind == kind; }));
+  return static_cast<std::size_t>(std::count_if(
+      events.begin(), events.end(), [kind](const HostEvent& event) { return event.kind == kind; }));
 }
 
 // The properties every fault scenario must keep.
@@ -321,8 +324,8 @@ void expect_exactly_once_under_random_faults(void (*configure)(SimulatedMarlin&)
         printer.random.seed(seed);
         configure(printer);
         const auto events = run(host, printer, job);
-        SCOPED_TRACE((advanced ? "advanced ok, seed " : "plain ok, seed ") + std::to_string(seed) + ", window " +
-                     std::to_string(window));
+        SCOPED_TRACE((advanced ? "advanced ok, seed " : "plain ok, seed ") + std::to_string(seed) +
+                     ", window " + std::to_string(window));
         ASSERT_EQ(host.state(), HostState::Done);
         ASSERT_EQ(printer.executed, commands_of(job));
         ASSERT_LE(printer.most_lines_waiting, window + extra_waiting);
@@ -377,7 +380,8 @@ TEST(MarlinHost, DisconnectAndReconnectGoOnFromTheFirstUnacknowledgedLine) {
         printer.drop_link();
         if (step == 300) host.on_disconnect(now);
       }
-      if (step > 300 && step < 500) EXPECT_EQ(host.take_output(now), "") << "nothing is sent while disconnected";
+      if (step > 300 && step < 500)
+        EXPECT_EQ(host.take_output(now), "") << "nothing is sent while disconnected";
       if (step == 500) host.on_reconnect(now);
       return true;
     });
@@ -400,7 +404,8 @@ TEST(MarlinHost, PrinterRestartMidJobPausesAndSaysSo) {
   });
   EXPECT_EQ(host.state(), HostState::Paused);
   EXPECT_EQ(count_kind(events, HostEvent::Kind::PrinterRestarted), 1u);
-  EXPECT_EQ(printer.executed.size(), executed_at_restart) << "nothing may be sent to a printer that restarted";
+  EXPECT_EQ(printer.executed.size(), executed_at_restart)
+      << "nothing may be sent to a printer that restarted";
   const auto expected = commands_of(job);
   ASSERT_LT(executed_at_restart, expected.size());
   EXPECT_TRUE(std::equal(printer.executed.begin(), printer.executed.end(), expected.begin()));
@@ -417,8 +422,9 @@ TEST(MarlinHost, ResumeAfterARestartRenumbersThePrinterAndGoesOn) {
   });
   EXPECT_EQ(host.state(), HostState::Done);
   const auto expected = commands_of(job);
-  const auto renumbered = std::find_if(printer.executed.begin() + 1, printer.executed.end(),
-                                       [](const std::string& command) { return command.rfind("M110", 0) == 0; });
+  const auto renumbered =
+      std::find_if(printer.executed.begin() + 1, printer.executed.end(),
+                   [](const std::string& command) { return command.rfind("M110", 0) == 0; });
   ASSERT_NE(renumbered, printer.executed.end()) << "resume should send M110 N<last acknowledged>";
   std::vector<std::string> without_m110(printer.executed.begin(), renumbered);
   without_m110.insert(without_m110.end(), renumbered + 1, printer.executed.end());
@@ -498,7 +504,8 @@ std::vector<std::string> lines_of(const std::string& output) {
 MarlinHost host_after_handshake(const std::vector<std::string>& commands, MarlinHostOptions options = {}) {
   MarlinHost host(options);
   host.start_job(0);
-  for (std::size_t i = 0; i < commands.size(); ++i) host.enqueue(commands[i], static_cast<std::uint32_t>(i + 1));
+  for (std::size_t i = 0; i < commands.size(); ++i)
+    host.enqueue(commands[i], static_cast<std::uint32_t>(i + 1));
   EXPECT_EQ(host.take_output(0), "M110 N0\n");
   EXPECT_EQ(host.take_output(0), "") << "numbered lines wait for the M110's ok";
   host.on_printer_line("ok", 0);
@@ -511,7 +518,8 @@ TEST(MarlinHost, ResendTrainAfterOneChecksumErrorRewindsOnce) {
   host.on_printer_line("ok", 0);
   EXPECT_EQ(lines_of(host.take_output(0)), std::vector<std::string>{numbered_gcode_line(5, "G1 X5")});
   // Line 2 arrives garbled; 3, 4 and 5 are already on the wire behind it.
-  for (const char* reply : {"Error:checksum mismatch, Last Line: 1", "Resend: 2", "ok"}) host.on_printer_line(reply, 0);
+  for (const char* reply : {"Error:checksum mismatch, Last Line: 1", "Resend: 2", "ok"})
+    host.on_printer_line(reply, 0);
   EXPECT_EQ(lines_of(host.take_output(0)), std::vector<std::string>{numbered_gcode_line(2, "G1 X2")});
   for (int refused = 3; refused <= 5; ++refused) {
     for (const char* reply : {"Error:Line Number is not Last Line Number+1, Last Line: 1", "rs 2", "ok"}) {
@@ -530,14 +538,17 @@ TEST(MarlinHost, ResendTrainAfterOneChecksumErrorRewindsOnce) {
 TEST(MarlinHost, AResentLineGarbledAgainIsResentAgain) {
   MarlinHost host = host_after_handshake({"G1 X1", "G1 X2", "G1 X3"});
   EXPECT_EQ(lines_of(host.take_output(0)).size(), 3u);
-  for (const char* reply : {"Error:checksum mismatch, Last Line: 0", "Resend: 1", "ok"}) host.on_printer_line(reply, 0);
+  for (const char* reply : {"Error:checksum mismatch, Last Line: 0", "Resend: 1", "ok"})
+    host.on_printer_line(reply, 0);
   for (int stale = 2; stale <= 3; ++stale) {
-    for (const char* reply : {"Error:Line Number is not Last Line Number+1, Last Line: 0", "Resend: 1", "ok"}) {
+    for (const char* reply :
+         {"Error:Line Number is not Last Line Number+1, Last Line: 0", "Resend: 1", "ok"}) {
       host.on_printer_line(reply, 0);
     }
   }
   EXPECT_EQ(lines_of(host.take_output(0)).size(), 3u) << "lines 1 to 3 again, once each";
-  for (const char* reply : {"Error:checksum mismatch, Last Line: 0", "Resend: 1", "ok"}) host.on_printer_line(reply, 0);
+  for (const char* reply : {"Error:checksum mismatch, Last Line: 0", "Resend: 1", "ok"})
+    host.on_printer_line(reply, 0);
   const auto again = lines_of(host.take_output(0));
   ASSERT_FALSE(again.empty());
   EXPECT_EQ(again[0], numbered_gcode_line(1, "G1 X1"));
@@ -561,7 +572,8 @@ TEST(MarlinHost, AStartBeforeTheFirstLineIsHarmlessAndALostM110OkIsSentAgain) {
 TEST(MarlinHost, ResendPastTheAcknowledgedLinesMeansThePrinterHasThem) {
   MarlinHost host = host_after_handshake({"G1 X1", "G1 X2", "G1 X3", "G1 X4"});
   host.take_output(0);
-  for (const char* reply : {"Error:checksum mismatch, Last Line: 3", "Resend: 4", "ok"}) host.on_printer_line(reply, 0);
+  for (const char* reply : {"Error:checksum mismatch, Last Line: 3", "Resend: 4", "ok"})
+    host.on_printer_line(reply, 0);
   EXPECT_EQ(host.acknowledged_job_lines(), 3u) << "lines 1 to 3 were executed, their oks lost";
   EXPECT_EQ(lines_of(host.take_output(0)), std::vector<std::string>{numbered_gcode_line(4, "G1 X4")});
 }

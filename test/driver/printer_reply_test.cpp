@@ -1,7 +1,7 @@
 // Tests of parse_printer_reply on every spelling Marlin and its forks use.
-#include <gtest/gtest.h>
-
 #include "nonplanar_slicer/driver/printer_reply.hpp"
+
+#include <gtest/gtest.h>
 
 namespace nps::driver {
 namespace {

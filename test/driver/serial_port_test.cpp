@@ -1,7 +1,8 @@
 // Tests of SerialPort on a real pseudo-terminal: bytes both ways, timeouts, a vanished device, clear errors.
-#include <gtest/gtest.h>
+#include "nonplanar_slicer/driver/serial_port.hpp"
 
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <poll.h>
 #include <pty.h>
 #include <signal.h>
@@ -19,7 +20,6 @@
 
 #include "nonplanar_slicer/driver/gcode_line.hpp"
 #include "nonplanar_slicer/driver/marlin_host.hpp"
-#include "nonplanar_slicer/driver/serial_port.hpp"
 
 namespace nps::driver {
 namespace {
@@ -48,7 +48,9 @@ class PseudoTerminal {
     master_ = -1;
   }
   const std::string& path() const { return path_; }
-  void write(const std::string& bytes) { ASSERT_EQ(::write(master_, bytes.data(), bytes.size()), ssize_t(bytes.size())); }
+  void write(const std::string& bytes) {
+    ASSERT_EQ(::write(master_, bytes.data(), bytes.size()), ssize_t(bytes.size()));
+  }
   // Reads until 'count' bytes arrived or 'wait_ms' passed without any.
   std::string read(std::size_t count, int wait_ms = 1000) {
     std::string bytes;
@@ -177,7 +179,8 @@ class VirtualPrinterProcess {
     ::close(out[1]);
     stdout_ = fdopen(out[0], "r");
     char line[512] = {};
-    if (!stdout_ || !fgets(line, sizeof line, stdout_)) throw std::runtime_error("the virtual printer did not start");
+    if (!stdout_ || !fgets(line, sizeof line, stdout_))
+      throw std::runtime_error("the virtual printer did not start");
     ready_line_ = line;
   }
   ~VirtualPrinterProcess() { stop(); }
@@ -210,7 +213,8 @@ struct PrintOutcome {
 
 // What a driver does: MarlinHost's output to the port, the port's lines to MarlinHost, and the
 // port reopened when it went away.
-PrintOutcome print_through_port(MarlinHost& host, const std::string& link, const std::vector<std::string>& job) {
+PrintOutcome print_through_port(MarlinHost& host, const std::string& link,
+                                const std::vector<std::string>& job) {
   PrintOutcome outcome;
   std::unique_ptr<SerialPort> port = std::make_unique<SerialPort>(link, 250000);
   double now = seconds_now();
@@ -271,10 +275,26 @@ TEST(SerialPort, HostAndPortPrintEveryLineOnceThroughTheVirtualPrinterDespiteFau
     SCOPED_TRACE(advanced ? "advanced ok" : "plain ok");
     const std::string link = ::testing::TempDir() + "nps_serial_port_test_printer";
     const std::string log = ::testing::TempDir() + "nps_serial_port_test.log";
-    std::vector<std::string> arguments = {"--link", link, "--log", log, "--seed", "5",
-                                          "--checksum-error-rate", "0.02", "--lost-ok-rate", "0.02",
-                                          "--busy-rate", "0.003", "--busy-seconds", "1.2", "--busy-interval", "0.4",
-                                          "--disconnect-at-line", "300", "--reconnect-after", "0.5"};
+    std::vector<std::string> arguments = {"--link",
+                                          link,
+                                          "--log",
+                                          log,
+                                          "--seed",
+                                          "5",
+                                          "--checksum-error-rate",
+                                          "0.02",
+                                          "--lost-ok-rate",
+                                          "0.02",
+                                          "--busy-rate",
+                                          "0.003",
+                                          "--busy-seconds",
+                                          "1.2",
+                                          "--busy-interval",
+                                          "0.4",
+                                          "--disconnect-at-line",
+                                          "300",
+                                          "--reconnect-after",
+                                          "0.5"};
     if (advanced) arguments.push_back("--advanced-ok");
     VirtualPrinterProcess printer(arguments);
     ASSERT_EQ(printer.ready_line(), "ready " + link + "\n");

@@ -54,10 +54,10 @@ class MarlinHost {
   // Returns the bytes to write now ("...\n" lines), "" if none.
   std::string take_output(double now_s);
   void on_printer_line(std::string_view line, double now_s);
-  void pause();   // nothing is sent until resume()
-  void resume();  // after the printer restarted, first renumbers it with M110 N<last acknowledged>
-  void cancel();  // the job's unsent lines are dropped
-  void emergency_stop();            // "M112\n" first in the next take_output; then Halted
+  void pause();           // nothing is sent until resume()
+  void resume();          // after the printer restarted, first renumbers it with M110 N<last acknowledged>
+  void cancel();          // the job's unsent lines are dropped
+  void emergency_stop();  // "M112\n" first in the next take_output; then Halted
   void on_disconnect(double now_s);  // Disconnected: nothing sent
   void on_reconnect(double now_s);   // sends again from the first unacknowledged line, same numbers
 
@@ -79,7 +79,7 @@ class MarlinHost {
     std::uint64_t serial;
     std::uint32_t n;  // 0: the unnumbered M110
     bool long_running;
-    bool first;       // the first time line n is written
+    bool first;  // the first time line n is written
   };
 
   void on_ok(const PrinterReply& reply);
@@ -97,8 +97,8 @@ class MarlinHost {
   bool long_command_in_flight() const;
   void set_state(HostState state);  // through a disconnection: the state it comes back to
   HostState effective_state() const;
-  bool job_active() const;   // a job is printing or paused, all lines enqueued or not
-  bool job_running() const;  // ... and more lines may come
+  bool job_active() const;                // a job is printing or paused, all lines enqueued or not
+  bool job_running() const;               // ... and more lines may come
   void fail(const std::string& message);  // an Error event and Paused
   void add_event(HostEvent::Kind kind, std::string text, std::uint32_t job_line = 0);
 
@@ -107,26 +107,26 @@ class MarlinHost {
   HostState state_before_disconnect_ = HostState::Idle;
   std::deque<JobLine> unfinished_;   // enqueued and not fully done, in job order
   std::deque<JobLine> unconfirmed_;  // numbered lines confirmed_ + 1 ...: the history resends use
-  std::uint32_t next_number_ = 1;   // the number the next enqueued command gets
-  std::uint32_t confirmed_ = 0;     // every line up to this one is executed by the printer
-  std::uint32_t highest_sent_ = 0;  // the highest number written so far
-  std::uint32_t cursor_ = 1;        // the next number to write
+  std::uint32_t next_number_ = 1;    // the number the next enqueued command gets
+  std::uint32_t confirmed_ = 0;      // every line up to this one is executed by the printer
+  std::uint32_t highest_sent_ = 0;   // the highest number written so far
+  std::uint32_t cursor_ = 1;         // the next number to write
   std::uint32_t acknowledged_job_lines_ = 0;
   bool job_ended_ = false;
 
   std::optional<std::uint32_t> renumber_to_;  // an M110 N<k> still to be written
   bool renumbering_ = false;                  // an M110 is written and its ok not yet seen
   std::uint32_t renumber_value_ = 0;
-  std::uint64_t renumber_serial_ = 0;         // the write of the latest M110
+  std::uint64_t renumber_serial_ = 0;  // the write of the latest M110
   bool printer_restarted_ = false;
   bool emergency_stop_pending_ = false;
 
   std::deque<Write> awaiting_reply_;
   std::uint64_t next_serial_ = 0;
-  bool resend_requested_ = false;  // the next ok answers a refused line
+  bool resend_requested_ = false;         // the next ok answers a refused line
   bool refused_write_forgotten_ = false;  // ... whose write a timeout gave up on
   bool refused_out_of_order_ = false;     // the printer's error said "Line Number is not Last Line Number+1"
-  std::uint64_t timeout_serial_ = 0;  // the first write after the last timeout
+  std::uint64_t timeout_serial_ = 0;      // the first write after the last timeout
   bool replied_since_timeout_ = false;
   double last_progress_s_ = 0;
   bool restart_timer_ = false;

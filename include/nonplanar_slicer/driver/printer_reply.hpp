@@ -25,7 +25,7 @@ struct PrinterReply {
   bool halted = false;                       // kill() / "Printer halted"
   std::optional<std::string> error;          // text after "Error:" (not for the halted one)
   std::optional<Temperatures> temperatures;
-  std::optional<std::string> echo;           // text after "echo:" (informational)
+  std::optional<std::string> echo;  // text after "echo:" (informational)
 };
 
 // Parses one line the printer sent (line feed and carriage return allowed). Resend requests are

@@ -1,4 +1,4 @@
-// A serial device (or pseudo-terminal) in raw 8N1 mode at any baud rate, with timeouts and disconnect detection.
+// A serial device or pseudo-terminal: raw 8N1 at any baud rate, timeouts, disconnect detection.
 #pragma once
 
 #include <stdexcept>
