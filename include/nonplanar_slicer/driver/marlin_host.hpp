@@ -37,8 +37,9 @@ struct HostEvent {
 // Sends a job's lines exactly once and in order however the link misbehaves: each line goes out as
 // "N<n> <cmd>*<cs>" after a plain "M110 N0"; the printer refuses any n that is not its last + 1, so
 // re-sending is always safe, and the host re-sends from its history whenever it is not sure a line
-// arrived. Does no I/O: the caller writes take_output(), feeds each received line to
-// on_printer_line() and passes a monotonic time in seconds.
+// arrived. At most 'lines_in_flight' written lines await a reply; only the line a timeout sends
+// again goes beyond that (the printer might just be slow). Does no I/O: the caller writes
+// take_output(), feeds each received line to on_printer_line() and passes a monotonic time in seconds.
 class MarlinHost {
  public:
   explicit MarlinHost(MarlinHostOptions options = {});
