@@ -6,9 +6,12 @@
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "printer_driver_node");
+  // A handle that lives as long as main: when the last handle goes, roscpp shuts down (and its
+  // console with it), so a temporary one here would silence every later ROS_INFO and ROS_ERROR.
+  ros::NodeHandle private_nh("~");
   nonplanar_slicer::PrinterDriverOptions options;
   try {
-    options = nonplanar_slicer::ReadPrinterDriverOptions(ros::NodeHandle("~"));
+    options = nonplanar_slicer::ReadPrinterDriverOptions(private_nh);
   } catch (const nps::InputError& e) {
     ROS_FATAL("printer_driver_node: %s", e.what());
     return 2;

@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <sstream>
 #include <utility>
 
 #include <sensor_msgs/JointState.h>
@@ -29,13 +30,25 @@ double SteadyNow() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-// Reads a number parameter that must be at least 'minimum'.
-double ReadNumber(const ros::NodeHandle& nh, const std::string& name, double fallback, double minimum) {
+// "0.2", "1", "250000": a number as a user would write it.
+std::string NumberText(double seconds) {
+  std::ostringstream text;
+  text << seconds;
+  return text.str();
+}
+
+// Reads the number parameter 'name' (default 'fallback'); it must be at least 'minimum', and whole
+// when 'whole' is set.
+double ReadNumber(const ros::NodeHandle& nh, const std::string& name, double fallback, double minimum,
+                  bool whole) {
   double value = fallback;
-  nh.param(name, value, fallback);
-  if (!std::isfinite(value) || value < minimum) {
-    throw nps::InputError("~" + name + " is " + std::to_string(value) + "; it must be a number of at least " +
-                          std::to_string(minimum));
+  if (nh.hasParam(name) && !nh.getParam(name, value)) {
+    throw nps::InputError("~" + name + " is not a number; give " + (whole ? "a whole number" : "a number") +
+                          " of at least " + NumberText(minimum));
+  }
+  if (!std::isfinite(value) || value < minimum || (whole && value != std::floor(value))) {
+    throw nps::InputError("~" + name + " is " + NumberText(value) + "; it must be " +
+                          (whole ? "a whole number" : "a number") + " of at least " + NumberText(minimum));
   }
   return value;
 }
@@ -69,13 +82,14 @@ driver::GcodeChunkContents ToChunkContents(const GcodeChunk& chunk) {
 PrinterDriverOptions ReadPrinterDriverOptions(const ros::NodeHandle& private_nh) {
   PrinterDriverOptions options;
   private_nh.param<std::string>("port", options.port, "");
-  options.baud = static_cast<unsigned>(ReadNumber(private_nh, "baud", 250000, 1));
-  options.host.lines_in_flight = static_cast<std::size_t>(
-      ReadNumber(private_nh, "lines_in_flight", static_cast<double>(options.host.lines_in_flight), 1));
-  options.host.reply_timeout_s = ReadNumber(private_nh, "reply_timeout", options.host.reply_timeout_s, 0.01);
+  options.baud = static_cast<unsigned>(ReadNumber(private_nh, "baud", 250000, 1, true));
+  options.host.lines_in_flight = static_cast<std::size_t>(ReadNumber(
+      private_nh, "lines_in_flight", static_cast<double>(options.host.lines_in_flight), 1, true));
+  options.host.reply_timeout_s = ReadNumber(private_nh, "reply_timeout", options.host.reply_timeout_s, 0.01, false);
   options.buffer_chunks = static_cast<std::size_t>(
-      ReadNumber(private_nh, "buffer_chunks", static_cast<double>(options.buffer_chunks), 1));
-  options.reconnect_interval_s = ReadNumber(private_nh, "reconnect_interval", options.reconnect_interval_s, 0.01);
+      ReadNumber(private_nh, "buffer_chunks", static_cast<double>(options.buffer_chunks), 1, true));
+  options.reconnect_interval_s =
+      ReadNumber(private_nh, "reconnect_interval", options.reconnect_interval_s, 0.01, false);
   return options;
 }
 
@@ -279,7 +293,7 @@ bool PrinterDriverNode::EnsurePortOpen(double now_s) {
   if (!port_) {
     if (!port_open_ && told_host_disconnected_ && error == last_open_error_) return false;  // said already
     last_open_error_ = error;
-    ReportError(error + "; retrying every " + std::to_string(options_.reconnect_interval_s).substr(0, 4) +
+    ReportError(error + "; retrying every " + NumberText(options_.reconnect_interval_s) +
                 " s (~reconnect_interval)");
     host_.on_disconnect(now_s);
     told_host_disconnected_ = true;
@@ -306,7 +320,7 @@ void PrinterDriverNode::OnPortLost(const std::string& what, double now_s) {
   port_open_ = false;
   last_open_error_.clear();
   ReportError("port '" + options_.port + "' was lost (" + what + "); the print waits and the port is reopened every " +
-              std::to_string(options_.reconnect_interval_s).substr(0, 4) + " s");
+              NumberText(options_.reconnect_interval_s) + " s");
   host_.on_disconnect(now_s);
   told_host_disconnected_ = true;
 }
