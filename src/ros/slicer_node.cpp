@@ -142,6 +142,12 @@ SlicerNode::SlicerNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
   geometry_msgs::Pose identity;
   identity.orientation.w = 1.0;
   PublishTransforms(identity);
+  started_at_s_ = static_cast<long>(ros::WallTime::now().sec);
+  ros::NodeHandle stream_nh(nh_);
+  stream_nh.setCallbackQueue(&stream_queue_);
+  streamer_ = std::make_unique<GcodeStreamer>(stream_nh);
+  stream_spinner_ = std::make_unique<ros::AsyncSpinner>(1, &stream_queue_);
+  stream_spinner_->start();
   slice_service_ = nh_.advertiseService("slice", &SlicerNode::HandleSlice, this);
   // The action's goal and cancel topics get their own queue and thread, so a cancel arrives even
   // while the main thread is busy with a /slice call; the goals run on the server's own thread.
@@ -163,6 +169,7 @@ SlicerNode::~SlicerNode() {
   if (action_server_) action_server_->shutdown();
   action_server_.reset();
   if (action_spinner_) action_spinner_->stop();
+  if (stream_spinner_) stream_spinner_->stop();
 }
 
 bool SlicerNode::HandleSlice(Slice::Request& request, Slice::Response& response) {
@@ -302,8 +309,11 @@ void SlicerNode::PublishMarkers(const nps::SliceResult& result) {
 
 void SlicerNode::RunJob(const Slice::Request& request, const std::string& job_id,
                         const nps::ProgressCallback& progress, Slice::Response& response) {
-  if (request.stream_to_printer) {
-    throw nps::InputError("stream_to_printer is not supported yet by slicer_node");
+  // A printer prints one job at a time: refuse before slicing rather than after.
+  if (request.stream_to_printer && streamer_->outcome() == GcodeStreamer::Outcome::kRunning) {
+    throw nps::InputError("stream_to_printer: the printer is still busy with " + streaming_job_ +
+                          "; wait until it is done, or cancel it (rosservice call " +
+                          nh_.resolveName("printer/cancel") + ")");
   }
   const std::string package_dir = nps::default_package_dir();
   const std::string profile = request.profile.empty() ? default_profile_ : request.profile;
@@ -351,6 +361,18 @@ void SlicerNode::RunJob(const Slice::Request& request, const std::string& job_id
   if (return_gcode_) response.gcode = ReadFile(gcode_path);
   response.message = "sliced " + (mesh_path.empty() ? std::string("the mesh") : mesh_path) +
                      " with profile '" + profile + "'";
+  if (request.stream_to_printer) {
+    std::ifstream in(gcode_path);
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    // The node's start time in the id keeps it apart from the same job number of an earlier run
+    // of this node, which the driver may still remember.
+    const std::string stream_id = ros::this_node::getName() + "/" + job_id + "@" + std::to_string(started_at_s_);
+    streamer_->Start(stream_id, std::move(lines));
+    streaming_job_ = stream_id;
+    response.message += "; streaming to " + nh_.resolveName("printer/gcode") + " as job " + stream_id +
+                        " (progress on " + nh_.resolveName("printer/status") + ")";
+  }
   for (const std::string& note : result.notes) response.message += "; " + note;
 }
 

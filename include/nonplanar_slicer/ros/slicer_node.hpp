@@ -16,6 +16,7 @@
 #include "nonplanar_slicer/SliceAction.h"
 #include "nonplanar_slicer/common/progress.hpp"
 #include "nonplanar_slicer/pipeline/slicer.hpp"
+#include "nonplanar_slicer/ros/gcode_streamer.hpp"
 #include "nonplanar_slicer/ros/head_joint_states.hpp"
 
 namespace nonplanar_slicer {
@@ -86,6 +87,13 @@ class SlicerNode {
   bool use_robot_description_ = false;
   bool publish_bed_frame_ = true;
   std::unique_ptr<HeadJointStates> head_joint_states_;  // null unless ~head_joint_states
+  // stream_to_printer: the G-code goes to printer/gcode in chunks; the streamer's callbacks run
+  // on a thread of their own, so a stream goes on while the main thread serves other jobs.
+  ros::CallbackQueue stream_queue_;
+  std::unique_ptr<ros::AsyncSpinner> stream_spinner_;
+  std::unique_ptr<GcodeStreamer> streamer_;
+  std::string streaming_job_;  // the job streamer_ carries (guarded by job_mutex_)
+  long started_at_s_ = 0;      // wall clock at start, part of the streamed jobs' ids
   unsigned long job_counter_ = 0;  // guarded by job_mutex_
   std::mutex job_mutex_;            // held for the whole of a job (service or action)
   ros::CallbackQueue action_queue_;
