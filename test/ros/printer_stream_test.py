@@ -261,7 +261,7 @@ class CleanStreamTest(PrinterTestCase):
 
     def test_2_chunks_of_another_job_or_beyond_the_room_are_refused(self):
         # A dwell keeps the job printing while the bad chunks arrive.
-        lines = ["G4 S2"] + ["G1 X%d Y%d F6000" % (i % 200, i % 150) for i in range(3000)]
+        lines = ["G4 S3"] + ["G1 X%d Y%d F6000" % (i % 200, i % 150) for i in range(3000)]
         path = self.write_job("dwell.gcode", lines)
         start = self.log_length()
         stream = self.start_stream(path, "dwell")
