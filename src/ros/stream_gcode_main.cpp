@@ -14,6 +14,7 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: rosrun nonplanar_slicer stream_gcode FILE [--job-id ID] [--chunk-lines N] [--driver-timeout S]\n"
+    "                                              [_chunk_lines:=N] [_resend_after:=S]\n"
     "  Streams FILE on printer/gcode and exits 0 when the driver reports the job done; 1 when the\n"
     "  driver cancels, halts or fails it; 2 for bad arguments, an unreadable file or no driver\n"
     "  (no printer/status within --driver-timeout seconds, default 30).\n";
@@ -22,6 +23,7 @@ struct Arguments {
   std::string file;
   std::string job_id;
   std::size_t chunk_lines = 200;
+  bool chunk_lines_given = false;
   double driver_timeout_s = 30;
 };
 
@@ -37,6 +39,7 @@ std::string ParseArguments(const std::vector<std::string>& args, Arguments& pars
         const long value = std::stol(args[++i]);
         if (value < 1) return "--chunk-lines must be at least 1, got " + args[i];
         parsed.chunk_lines = static_cast<std::size_t>(value);
+        parsed.chunk_lines_given = true;
       } else if (arg == "--driver-timeout" && has_value) {
         parsed.driver_timeout_s = std::stod(args[++i]);
       } else if (arg.rfind("--", 0) == 0) {
@@ -85,11 +88,25 @@ int main(int argc, char** argv) {
   }
   if (parsed.job_id.empty()) parsed.job_id = DefaultJobId(parsed.file);
 
+  if (!ros::master::check()) {
+    std::fprintf(stderr, "stream_gcode: no ROS master at %s: start roscore and printer_driver_node first\n",
+                 ros::master::getURI().c_str());
+    return 2;
+  }
   ros::NodeHandle nh;
   ros::AsyncSpinner spinner(1);
   spinner.start();
+  // ~chunk_lines and ~resend_after as the spec names them; --chunk-lines wins over the parameter.
+  ros::NodeHandle private_nh("~");
   nonplanar_slicer::GcodeStreamerOptions options;
-  options.chunk_lines = parsed.chunk_lines;
+  int chunk_lines = static_cast<int>(parsed.chunk_lines);
+  if (!parsed.chunk_lines_given) private_nh.param("chunk_lines", chunk_lines, chunk_lines);
+  private_nh.param("resend_after", options.resend_after_s, options.resend_after_s);
+  if (chunk_lines < 1 || !(options.resend_after_s > 0)) {
+    std::fprintf(stderr, "stream_gcode: ~chunk_lines must be at least 1 and ~resend_after more than 0 s\n");
+    return 2;
+  }
+  options.chunk_lines = static_cast<std::size_t>(chunk_lines);
   nonplanar_slicer::GcodeStreamer streamer(nh, options);
   streamer.Start(parsed.job_id, lines);
   std::printf("stream_gcode: streaming %zu lines of '%s' as job '%s'\n", lines.size(), parsed.file.c_str(),
