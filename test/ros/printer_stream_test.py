@@ -207,8 +207,11 @@ class PrinterTestCase(unittest.TestCase):
         return path
 
     def start_stream(self, path, job_id):
-        return subprocess.Popen([program("stream_gcode"), path, "--job-id", job_id],
-                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        stream = subprocess.Popen([program("stream_gcode"), path, "--job-id", job_id],
+                                  stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        # A test that fails half-way must not leave a streamer behind.
+        self.addCleanup(lambda: stream.poll() is None and stream.kill())
+        return stream
 
     def finish_stream(self, stream, timeout):
         try:
@@ -287,7 +290,6 @@ class CleanStreamTest(PrinterTestCase):
         start = self.log_length()
         stream = self.start_stream(self.write_job(job_id + ".gcode", lines), job_id)
         self.addCleanup(self.cancel)  # a failed check must not leave the driver busy for the next test
-        self.addCleanup(stream.kill)
         status = self.status.wait(lambda s: s.job_id == job_id and s.state == "paused", 10,
                                   "job '%s' paused at its bad line" % job_id)
         for word in words + ["job line 2"]:
