@@ -1,4 +1,5 @@
 // Reads STL data (binary or ASCII, told apart by size and content) into a FacetSoup, fast and strictly.
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -36,8 +37,8 @@ bool looks_like_ascii(std::string_view data) {
 
 void check_facet_limit(std::size_t count, const std::string& source, const MeshLimits& limits) {
   if (static_cast<long double>(count) > static_cast<long double>(limits.max_facets))
-    fail(source, "has " + std::to_string(count) + " facets, over the limit of " +
-                     std::to_string(limits.max_facets) + " facets (MeshLimits::max_facets)");
+    fail(source, "has " + std::to_string(count) + " facets, over the limit max_facets = " +
+                     std::to_string(limits.max_facets) + "; raise the option max_facets to read it");
 }
 
 void check_finite(const std::array<Vec3f, 3>& corners, const Vec3f& normal, std::size_t facet, const std::string& source) {
@@ -54,12 +55,21 @@ FacetSoup read_binary(std::string_view data, const std::string& source, const Me
                      " bytes");
   std::uint32_t count = 0;
   std::memcpy(&count, data.data() + 80, 4);
-  // The count is checked against the limit and the size before anything is allocated from it.
-  check_facet_limit(count, source, limits);
+  // The count is checked against the size and the limit before anything is allocated from it.
+  // The size comes first: a text file read as binary gives a random count, and "not an STL"
+  // is the true problem, not "too many facets".
   const std::size_t expected = kBinaryHeaderBytes + kBinaryFacetBytes * static_cast<std::size_t>(count);
+  const bool starts_as_text = looks_like_ascii(data.substr(0, 80)) || std::all_of(data.begin(), data.begin() + 84, [](char c) {
+    return std::isprint(static_cast<unsigned char>(c)) || std::isspace(static_cast<unsigned char>(c));
+  });
+  if (expected > data.size() && starts_as_text)
+    fail(source, "is not an STL: it is neither ASCII STL (facets inside 'solid' ... 'endsolid') nor binary STL "
+                 "(its bytes 80..83 would announce " + std::to_string(count) + " facets, " + std::to_string(expected) +
+                 " bytes, but the file has " + std::to_string(data.size()) + " bytes)");
   if (expected > data.size())
-    fail(source, "is truncated: its header announces " + std::to_string(count) + " facets (" +
+    fail(source, "is truncated or not an STL: its header announces " + std::to_string(count) + " facets (" +
                      std::to_string(expected) + " bytes) but the file has " + std::to_string(data.size()) + " bytes");
+  check_facet_limit(count, source, limits);
   if (expected != data.size())
     fail(source, "facet count " + std::to_string(count) + " in the header disagrees with the file size: " +
                      std::to_string(count) + " facets need exactly " + std::to_string(expected) +
