@@ -5,6 +5,7 @@
 #include <assimp/scene.h>
 #include <cctype>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <string>
@@ -15,6 +16,7 @@
 
 #include "nonplanar_slicer/common/error.hpp"
 #include "nonplanar_slicer/io/mesh_reader.hpp"
+#include "ply_header.hpp"
 
 namespace nps {
 namespace {
@@ -47,10 +49,12 @@ std::uintmax_t checked_file_size(const std::string& path, const MeshLimits& limi
   if (error) throw InputError("mesh file '" + path + "' cannot be read: " + error.message());
   if (size == 0) throw InputError("mesh file '" + path + "' is empty; a mesh file holds at least one facet");
   const std::uintmax_t limit = static_cast<std::uintmax_t>(std::max(limits.max_file_size_mb, 0L)) * 1024 * 1024;
-  if (size > limit)
-    throw InputError("mesh file '" + path + "' is " + std::to_string(size / (1024 * 1024)) +
-                     " MB, over the limit of " + std::to_string(limits.max_file_size_mb) +
-                     " MB (MeshLimits::max_file_size_mb)");
+  if (size > limit) {
+    char megabytes[32];
+    std::snprintf(megabytes, sizeof megabytes, "%.1f", static_cast<double>(size) / (1024.0 * 1024.0));
+    throw InputError("mesh file '" + path + "' is " + megabytes + " MB, over the limit max_file_size_mb = " +
+                     std::to_string(limits.max_file_size_mb) + " MB; raise the option max_file_size_mb to read it");
+  }
   return size;
 }
 
@@ -89,7 +93,8 @@ FacetSoup read_with_assimp(const std::string& path, const MeshLimits& limits) {
     throw InputError("mesh file '" + path + "' has no triangles; a mesh needs at least one facet");
   if (static_cast<long double>(triangle_count) > static_cast<long double>(limits.max_facets))
     throw InputError("mesh file '" + path + "' has " + std::to_string(triangle_count) +
-                     " facets, over the limit of " + std::to_string(limits.max_facets) + " (MeshLimits::max_facets)");
+                     " facets, over the limit max_facets = " + std::to_string(limits.max_facets) +
+                     "; raise the option max_facets to read it");
   FacetSoup soup;
   soup.facets.reserve(triangle_count);
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
@@ -123,6 +128,7 @@ FacetSoup read_mesh_file(const std::string& path, const MeshLimits& limits) {
     throw InputError("mesh file '" + path + "' has the unknown extension '" + extension +
                      "'; supported formats are " + supported_formats());
   const std::uintmax_t size = checked_file_size(path, limits);
+  if (extension == ".ply") check_ply_header(path, size, limits);
   if (assimp_format) return read_with_assimp(path, limits);
   return read_stl_file(path, size, limits);
 }
