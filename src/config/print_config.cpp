@@ -34,6 +34,18 @@ std::string node_text(const YAML::Node& node) {
   return emitter.c_str();
 }
 
+// At most 40 printable characters of 'text': an error about a file that is not a profile
+// (a /slice caller may name any file) must not echo the file back.
+std::string excerpt(const std::string& text) {
+  constexpr std::size_t kShown = 40;
+  std::string shown;
+  for (std::size_t i = 0; i < text.size() && shown.size() < kShown; ++i) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    shown += c >= 0x20 && c < 0x7f ? static_cast<char>(c) : '?';
+  }
+  return "'" + shown + (text.size() > kShown ? "...' (" + std::to_string(text.size()) + " characters)" : "'");
+}
+
 [[noreturn]] void fail_type(const std::string& source, const OptionSpec& spec,
                             const YAML::Node& node, const std::string& expected) {
   throw InputError(source + ": " + spec.key + " = " + node_text(node) + " is not " + expected);
@@ -141,8 +153,7 @@ void apply_mapping(PrintConfig& config, const YAML::Node& root, const std::strin
                    bool inherits_allowed) {
   if (root.IsNull()) return;
   if (!root.IsMap()) {
-    throw InputError(source + ": expected a mapping of 'option: value' lines, got " +
-                     node_text(root));
+    throw InputError(source + ": expected a mapping of 'option: value' lines, got " + excerpt(node_text(root)));
   }
   for (const auto& entry : root) {
     if (!entry.first.IsScalar()) throw InputError(source + ": option names must be plain text");
