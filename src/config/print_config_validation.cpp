@@ -91,6 +91,13 @@ void validate(const PrintConfig& config) {
                      ": nothing to print: perimeters, infill_density_percent, top_solid_layers "
                      "and bottom_solid_layers are all 0; set at least one above 0");
   }
+  // Solid shells with nothing between them: the top shells would be laid on air.
+  if (config.perimeters == 0 && config.infill_density_percent == 0.0) {
+    throw InputError(std::string(kSource) +
+                     ": perimeters = 0 and infill_density_percent = 0 leave every layer between the "
+                     "solid shells empty, so the top shells would be printed on air; set perimeters "
+                     "or infill_density_percent above 0");
+  }
   if (config.first_layer_height_mm > config.max_print_height_mm) {
     throw InputError(std::string(kSource) + ": first_layer_height_mm = " +
                      mm(config.first_layer_height_mm) + " is above max_print_height_mm = " +
