@@ -106,6 +106,8 @@ std::vector<OptionSpec> build_option_table() {
       // Resource limits
       NPS_OPTION(max_facets, 1, 2000000000),
       NPS_OPTION(max_file_size_mb, 1, 1000000),
+      NPS_OPTION(max_layers, 1, 100000000),
+      NPS_OPTION(max_slicing_time_s, 0.001, 1000000.0),
   };
 }
 
@@ -193,7 +195,7 @@ std::string option_unit(const std::string& key) {
   static const std::pair<const char*, const char*> kSuffixUnits[] = {
       {"_mm_s2", "mm/s^2"}, {"_mm_s", "mm/s"},    {"_mm", "mm"},     {"_deg", "deg"},
       {"_percent", "%"},    {"_c", "degC"},       {"_mb", "MB"},     {"_g_cm3", "g/cm^3"},
-      {"_layers", "layers"},
+      {"_layers", "layers"}, {"_s", "s"},
   };
   for (const auto& [suffix, unit] : kSuffixUnits) {
     if (ends_with(key, suffix)) return unit;

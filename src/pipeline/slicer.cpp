@@ -12,6 +12,7 @@
 #include <memory>
 #include <sstream>
 
+#include "nonplanar_slicer/common/deadline.hpp"
 #include "nonplanar_slicer/common/error.hpp"
 #include "nonplanar_slicer/geometry/polygon_ops.hpp"
 #include "nonplanar_slicer/io/mesh_reader.hpp"
@@ -52,6 +53,29 @@ void check_fits_bed(const BoundingBox3& b, const PrintConfig& config) {
                   config.max_print_height_mm);
     throw InputError(message);
   }
+}
+
+std::string format_mm(double value) {
+  char text[48];
+  std::snprintf(text, sizeof text, "%.3g mm", value);
+  return text;
+}
+
+// A G-code of nothing but a skirt is no answer: refuse when slicing left no contour at all.
+void check_something_to_print(const SliceResult& result, const PrintConfig& c) {
+  const bool any = std::any_of(result.slices.begin(), result.slices.end(), [](const ExPolygons& s) { return !s.empty(); });
+  if (any) return;
+  const std::size_t dropped = result.slice_report.open_chains_dropped;
+  const std::string layers = std::to_string(result.slices.size()) + " layer(s)";
+  if (dropped > 0) {
+    throw InputError("nothing to print: slicing left no closed contour on any of the part's " + layers + "; " +
+                     std::to_string(dropped) +
+                     " contour piece(s) could not be closed because the mesh has open edges (holes, missing "
+                     "facets or a surface without volume); repair the mesh into a closed solid");
+  }
+  throw InputError("nothing to print: the part's cross-sections on all " + layers +
+                   " are smaller than the slicer's resolution (resolution_mm = " + format_mm(c.resolution_mm) +
+                   "); scale the part up");
 }
 
 std::vector<PlanarPath> first_layer_adhesion(const PrintConfig& config, const ExPolygons& first_slice,
@@ -143,14 +167,20 @@ void Slicer::use_printer(std::shared_ptr<const PrinterModel> printer) {
 // Rounds of the head review: clip, plan again; after the last, surfaces still hit are dropped.
 constexpr int kHeadReviewRounds = 3;
 
-SliceResult Slicer::plan(TriangleMesh mesh, const ProgressCallback& progress) const {
+SliceResult Slicer::plan(TriangleMesh mesh, const ProgressCallback& caller_progress) const {
   const auto started = std::chrono::steady_clock::now();
+  const Deadline deadline(config_.max_slicing_time_s);
+  // Every progress report is also a look at the clock.
+  const ProgressCallback progress = [&](const Progress& p) {
+    deadline.check(p.stage);
+    return !caller_progress || caller_progress(p);
+  };
   report_progress(progress, {"place", 0.05, -1});
   place_part(mesh, config_);
   HeadCuts cuts;
   std::vector<HeadCollision> first_collisions;
   for (int round = 0;; ++round) {
-    SliceResult result = plan_once(mesh, progress, cuts);
+    SliceResult result = plan_once(mesh, progress, deadline, cuts);
     const bool any_printed = std::any_of(result.surfaces.begin(), result.surfaces.end(), [](const NonplanarSurface& s) {
       return s.verdict != SurfaceVerdict::Rejected;
     });
@@ -189,7 +219,7 @@ SliceResult Slicer::plan(TriangleMesh mesh, const ProgressCallback& progress) co
 }
 
 SliceResult Slicer::plan_once(const TriangleMesh& mesh, const ProgressCallback& progress,
-                              const HeadCuts& cuts) const {
+                              const Deadline& deadline, const HeadCuts& cuts) const {
   SliceResult result;
   const PrintConfig& c = config_;
   result.part_bounds = mesh.bounds();
@@ -197,6 +227,13 @@ SliceResult Slicer::plan_once(const TriangleMesh& mesh, const ProgressCallback& 
 
   report_progress(progress, {"slice", 0.1, -1});
   result.layers = plan_layers(result.part_bounds.max.z(), c.first_layer_height_mm, c.layer_height_mm);
+  // Checked before slicing, which allocates per layer.
+  if (static_cast<long>(result.layers.size()) > c.max_layers) {
+    throw InputError("the part needs " + std::to_string(result.layers.size()) + " layers (" +
+                     format_mm(result.part_bounds.max.z()) + " tall at layer_height_mm = " + format_mm(c.layer_height_mm) +
+                     "), over the limit max_layers = " + std::to_string(c.max_layers) +
+                     "; use thicker layers or raise the option max_layers");
+  }
   std::vector<double> planes;
   for (const Layer& layer : result.layers) planes.push_back(layer.slice_z_mm);
   result.slices = slice_mesh(mesh, planes, &result.slice_report, progress);
@@ -206,6 +243,7 @@ SliceResult Slicer::plan_once(const TriangleMesh& mesh, const ProgressCallback& 
   tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
     result.slices[i] = simplify_ex(result.slices[i], scaled(c.resolution_mm));
   });
+  check_something_to_print(result, c);
 
   report_progress(progress, {"nonplanar", 0.3, -1});
   const RoomPlan room = plan_nonplanar(c, mesh, cuts.by_surface, result);
@@ -216,6 +254,7 @@ SliceResult Slicer::plan_once(const TriangleMesh& mesh, const ProgressCallback& 
   std::vector<std::vector<IslandPerimeters>> perimeters(n);
   std::vector<ExPolygons> fill_areas(n);
   tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
+    deadline.check("perimeters");
     perimeters[i] = generate_perimeters(result.slices[i], perimeter_options(options, result.layers[i]));
     for (const IslandPerimeters& island : perimeters[i]) {
       fill_areas[i].insert(fill_areas[i].end(), island.fill_area.begin(), island.fill_area.end());
@@ -232,6 +271,7 @@ SliceResult Slicer::plan_once(const TriangleMesh& mesh, const ProgressCallback& 
   report_progress(progress, {"fill", 0.65, -1});
   std::vector<std::vector<IslandPaths>> island_paths(n);
   tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
+    deadline.check("fill");
     island_paths[i] = build_island_paths(result.layers[i], perimeters[i], surfaces[i], options);
   });
 
@@ -248,6 +288,7 @@ SliceResult Slicer::plan_once(const TriangleMesh& mesh, const ProgressCallback& 
   Point position(0, 0);
   result.toolpaths.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
+    deadline.check("order");
     std::vector<PlanarPath> adhesion;
     if (static_cast<int>(i) < c.skirt_height_layers || (i == 0 && c.brim_width_mm > 0.0)) {
       adhesion = first_layer_adhesion(c, result.slices[0], layer_extrusion_width_mm(options, result.layers[i]));
@@ -268,6 +309,16 @@ SliceResult Slicer::plan_once(const TriangleMesh& mesh, const ProgressCallback& 
     }
   }
 
+  // Contours too small for one line leave only the skirt: as empty a print as no contour at all.
+  const bool prints_part = std::any_of(result.toolpaths.begin(), result.toolpaths.end(), [](const LayerToolpaths& l) {
+    return std::any_of(l.paths.begin(), l.paths.end(), [](const ExtrusionPath& p) {
+      return p.role != ExtrusionRole::Skirt && p.role != ExtrusionRole::Brim;
+    });
+  });
+  if (!prints_part) {
+    throw InputError("nothing to print: the part's cross-sections are too small for a single line of extrusion_width_mm = " +
+                     format_mm(c.extrusion_width_mm) + " on all " + std::to_string(n) + " layer(s); scale the part up");
+  }
   if (result.slice_report.open_chains_closed > 0) {
     result.notes.push_back("closed " + std::to_string(result.slice_report.open_chains_closed) +
                            " open contour(s) left by holes in the mesh");
@@ -280,14 +331,15 @@ SliceResult Slicer::plan_once(const TriangleMesh& mesh, const ProgressCallback& 
 }
 
 void Slicer::write_gcode(SliceResult& result, std::ostream& out, const ProgressCallback& progress) const {
+  // The budget of max_slicing_time_s left after planning.
+  const Deadline deadline(config_.max_slicing_time_s - result.slicing_time_s);
+  deadline.check("gcode");
   report_progress(progress, {"gcode", 0.9, -1});
   // The generator counts 0..1 over its layers; that is the last tenth of the whole job.
-  ProgressCallback scaled_progress;
-  if (progress) {
-    scaled_progress = [&progress](const Progress& p) {
-      return progress({p.stage, 0.9 + 0.1 * p.fraction, p.layer});
-    };
-  }
+  const ProgressCallback scaled_progress = [&progress, &deadline](const Progress& p) {
+    deadline.check(p.stage);
+    return !progress || progress({p.stage, 0.9 + 0.1 * p.fraction, p.layer});
+  };
   result.gcode = generate_gcode(result.toolpaths, config_, out, scaled_progress);
 }
 
@@ -333,7 +385,13 @@ SliceResult slice_file(const std::string& mesh_path, const Slicer& slicer, const
   limits.max_file_size_mb = config.max_file_size_mb;
   MeshReport mesh_report;
   TriangleMesh mesh = load_mesh(mesh_path, &mesh_report, limits);
-  SliceResult result = slicer.plan(std::move(mesh), progress);
+  SliceResult result;
+  try {
+    result = slicer.plan(std::move(mesh), progress);
+  } catch (const InputError& error) {
+    // The stages judge the placed part; the user knows it by its file.
+    throw InputError("mesh file '" + mesh_path + "': " + error.what());
+  }
   result.mesh_report = mesh_report;
   for (const std::string& repair : mesh_report.repairs) result.notes.insert(result.notes.begin(), "mesh: " + repair);
   slicer.write_gcode(result, gcode_path, progress);

@@ -9,7 +9,7 @@ namespace nps {
 
 std::vector<Layer> plan_layers(double object_height_mm, double first_layer_height_mm,
                                double layer_height_mm) {
-  if (!(object_height_mm > 0.0)) throw InputError("the part has no height; nothing to slice");
+  if (!(object_height_mm > 0.0)) throw InputError("the part has no height (all its facets lie in one horizontal plane); a printable part needs volume");
   if (!(first_layer_height_mm > 0.0) || !(layer_height_mm > 0.0)) {
     throw InputError("layer heights must be positive");
   }

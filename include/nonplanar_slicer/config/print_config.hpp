@@ -126,6 +126,10 @@ struct PrintConfig {
   // Resource limits (untrusted input)
   long max_facets = 20000000;
   long max_file_size_mb = 2048;
+  // 200 mm at the thinnest layer is 20000 layers; far more means a unit mistake or a hostile request.
+  long max_layers = 100000;
+  // A job that runs longer stops with an error, so an unattended cell gets an answer.
+  double max_slicing_time_s = 600.0;
 };
 
 // Reads the YAML profile at 'path' over the defaults. Unknown keys, wrong types and values out

@@ -7,6 +7,7 @@
 
 #include "nonplanar_slicer/collision/head_collision_check.hpp"
 #include "nonplanar_slicer/collision/printer_model.hpp"
+#include "nonplanar_slicer/common/deadline.hpp"
 #include "nonplanar_slicer/common/progress.hpp"
 #include "nonplanar_slicer/config/print_config.hpp"
 #include "nonplanar_slicer/gcode/gcode_generator.hpp"
@@ -91,7 +92,7 @@ class Slicer {
  private:
   struct HeadCuts;
   SliceResult plan_once(const TriangleMesh& mesh, const ProgressCallback& progress,
-                        const HeadCuts& cuts) const;
+                        const Deadline& deadline, const HeadCuts& cuts) const;
 
   PrintConfig config_;
   std::shared_ptr<const PrinterModel> printer_;  // null when the cone alone judges
