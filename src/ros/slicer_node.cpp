@@ -333,8 +333,18 @@ void SlicerNode::RunJob(const Slice::Request& request, const std::string& job_id
     const auto started = std::chrono::steady_clock::now();
     nps::MeshReport report;
     nps::report_progress(progress, {"read", 0.0, -1});
+    // The message is in memory already, but the slicer's own structures would grow from it.
+    if (static_cast<long double>(request.mesh.triangles.size()) > static_cast<long double>(config.max_facets)) {
+      throw nps::InputError("mesh: has " + std::to_string(request.mesh.triangles.size()) +
+                            " triangles, over the limit max_facets = " + std::to_string(config.max_facets) +
+                            "; raise the option max_facets to slice it");
+    }
     nps::TriangleMesh mesh = ToTriangleMesh(request.mesh, "mesh", &report);
-    result = slicer.plan(std::move(mesh), progress);
+    try {
+      result = slicer.plan(std::move(mesh), progress);
+    } catch (const nps::InputError& error) {
+      throw nps::InputError(std::string("mesh: ") + error.what());
+    }
     result.mesh_report = report;
     for (const std::string& repair : report.repairs) result.notes.insert(result.notes.begin(), "mesh: " + repair);
     slicer.write_gcode(result, gcode_path, progress);
