@@ -144,6 +144,6 @@ add_executable(slicer_node src/ros/slicer_node_main.cpp)
 target_link_libraries(slicer_node PRIVATE nps_ros)
 set_target_properties(slicer_node PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS slicer_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-# The rostests (test/ros/slice_service.test, test/ros/markers.test, test/ros/slice_action.test) run
+# The rostests (test/ros/*.test: slice_service, markers, slice_action, head_motion, corpus, slice_load) run
 # from scripts/test, after ctest.
 # --- end ROS node ---

@@ -510,7 +510,7 @@
   words: [layer_height_mm, not a number]
   why: a mapping where a number belongs
 - name: unknown_placeholder
-  set: {start_gcode: "{no_such_key} G28"}
+  yaml: "start_gcode: '{no_such_key} G28'\n"
   expect: error
   words: [start_gcode, no_such_key]
   why: a template naming no option
