@@ -118,7 +118,7 @@ TEST(StlReader, FacetCountOverTheLimitIsRejectedBeforeAllocating) {
   MeshLimits small;
   small.max_facets = 1;
   const std::string two = folder.write("two.stl", binary_stl(2, {triangle_record(), triangle_record(2)}));
-  EXPECT_TRUE(throws_input_error([&] { read_mesh_file(two, small); }, {two, "over the limit of 1 facets"}));
+  EXPECT_TRUE(throws_input_error([&] { read_mesh_file(two, small); }, {two, "over the limit max_facets = 1"}));
   const std::string ascii = folder.write("two_ascii.stl", "solid x\n" + std::string(
       "facet normal 0 0 1 outer loop vertex 0 0 0 vertex 1 0 0 vertex 0 1 0 endloop endfacet\n") +
       "facet normal 0 0 1 outer loop vertex 0 0 1 vertex 1 0 1 vertex 0 1 1 endloop endfacet\nendsolid x\n");
