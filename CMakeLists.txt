@@ -155,6 +155,6 @@ foreach(driver_program printer_driver_node stream_gcode)
   set_target_properties(${driver_program} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 endforeach()
 install(TARGETS printer_driver_node stream_gcode RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-# The rostests (test/ros/slice_service.test, test/ros/markers.test, test/ros/slice_action.test and
-# the printer_*.test of the driver) run from scripts/test, after ctest.
+# The rostests (test/ros/*.test: the node's, the driver's, the bad-input corpus and the load test)
+# run from scripts/test, after ctest.
 # --- end ROS node ---
