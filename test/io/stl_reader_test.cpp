@@ -112,9 +112,10 @@ TEST(StlReader, FacetCountDisagreeingWithFileSizeIsRejected) {
 
 TEST(StlReader, FacetCountOverTheLimitIsRejectedBeforeAllocating) {
   TempFolder folder;
-  // Four billion facets announced in a 134-byte file: reading must not try to allocate them.
+  // Four billion facets announced in a 134-byte file: the count is checked against the file's
+  // size before anything is allocated, and the message says both.
   const std::string path = folder.write("huge_count.stl", binary_stl(0xFFFFFFFFu, {triangle_record()}));
-  EXPECT_TRUE(throws_input_error([&] { read_mesh_file(path); }, {path, "over the limit", "max_facets"}));
+  EXPECT_TRUE(throws_input_error([&] { read_mesh_file(path); }, {path, "4294967295 facets", "134 bytes"}));
   MeshLimits small;
   small.max_facets = 1;
   const std::string two = folder.write("two.stl", binary_stl(2, {triangle_record(), triangle_record(2)}));
