@@ -28,6 +28,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// How long stream_to_printer waits to hear of a printer driver before it refuses.
+constexpr double kDriverStatusWaitS = 2.0;
+
 // Turns "package://pkg/rel/path" into the file's path; other paths are returned unchanged.
 std::string ResolveMeshPath(const std::string& mesh_path) {
   const std::string scheme = "package://";
@@ -309,6 +312,16 @@ void SlicerNode::PublishMarkers(const nps::SliceResult& result) {
 
 void SlicerNode::RunJob(const Slice::Request& request, const std::string& job_id,
                         const nps::ProgressCallback& progress, Slice::Response& response) {
+  // No driver, no stream: the driver latches its status, so one arrives soon after it is up.
+  if (request.stream_to_printer) {
+    const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(kDriverStatusWaitS);
+    while (!streamer_->last_status() && ros::WallTime::now() < give_up && ros::ok()) ros::WallDuration(0.05).sleep();
+    if (!streamer_->last_status()) {
+      throw nps::InputError("stream_to_printer: no printer driver publishes " + nh_.resolveName("printer/status") +
+                            " (none heard for " + std::to_string(static_cast<int>(kDriverStatusWaitS)) +
+                            " s); start one, e.g. roslaunch nonplanar_slicer driver.launch port:=/dev/ttyACM0");
+    }
+  }
   // A printer prints one job at a time: refuse before slicing rather than after.
   if (request.stream_to_printer && streamer_->outcome() == GcodeStreamer::Outcome::kRunning) {
     throw nps::InputError("stream_to_printer: the printer is still busy with " + streaming_job_ +

@@ -599,12 +599,12 @@
   expect: error
   words: [package://]
   why: a package:// URI without a package
-- name: stream_to_printer_unsupported
+- name: stream_to_printer_without_driver
   only: ros
   stream_to_printer: true
   expect: error
-  words: [stream_to_printer]
-  why: a field the node does not serve yet is refused, not ignored
+  words: [stream_to_printer, printer driver, driver.launch]
+  why: streaming with no printer driver listening is refused before slicing, not left waiting
 - name: output_not_writable
   only: cli
   output: /no_such_folder_corpus/out.gcode
