@@ -16,11 +16,8 @@
   <arg name="virtual_printer" default="false" doc="also start nps_virtual_printer on $(arg port)"/>
   <arg name="virtual_printer_args" default="" doc="more options of nps_virtual_printer (faults, log, advanced ok)"/>
 
-  <!-- nps_virtual_printer refuses options it does not know, and roslaunch appends __name:= and
-       __log:= to every node: the prefix drops those before the program starts. -->
   <node if="$(arg virtual_printer)" pkg="nonplanar_slicer" type="nps_virtual_printer" name="virtual_printer"
-        args="--link $(arg port) --baud $(arg baud) $(arg virtual_printer_args)" output="screen"
-        launch-prefix="bash -c 'kept=(); for a in &quot;$@&quot;; do [[ $a == __* ]] || kept+=(&quot;$a&quot;); done; exec &quot;$0&quot; &quot;${kept[@]}&quot;'"/>
+        args="--link $(arg port) --baud $(arg baud) $(arg virtual_printer_args)" output="screen"/>
 
   <node pkg="nonplanar_slicer" type="printer_driver_node" name="printer_driver" output="screen">
     <param name="port" value="$(arg port)"/>

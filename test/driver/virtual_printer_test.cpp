@@ -276,6 +276,13 @@ TEST_F(VirtualPrinter, RefusesDuplicateAndSkippedLineNumbersWithoutExecutingThem
   EXPECT_NE(stats.find("\"out_of_order_refused\": 1,"), std::string::npos) << stats;
 }
 
+TEST_F(VirtualPrinter, StartsAsARoslaunchNodeWhoseRemappingArgumentsItLeavesAlone) {
+  // roslaunch appends these to every node; the printer must start and work as usual.
+  start({"__name:=virtual_printer", "__log:=/tmp/virtual_printer.log"});
+  EXPECT_EQ(send_line(1, "G1 X1").back(), "ok");
+  EXPECT_EQ(printer->wait_for_log_lines(2), (std::vector<std::string>{"M110 N0", "G1 X1"}));
+}
+
 TEST_F(VirtualPrinter, M110SetsTheNumbering) {
   start();
   EXPECT_EQ(send_line(1, "G1 X1").back(), "ok");

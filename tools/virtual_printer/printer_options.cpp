@@ -107,6 +107,8 @@ std::optional<PrinterOptions> parse_printer_options(int argc, char** argv) {
   };
   for (int i = 1; i < argc; ++i) {
     std::string option = argv[i];
+    // roslaunch appends __name:=... and __log:=... to every node it starts: not ours to judge.
+    if (option.rfind("__", 0) == 0 && option.find(":=") != std::string::npos) continue;
     if (option == "-h" || option == "--help") return std::nullopt;
     if (option == "--advanced-ok") {
       o.advanced_ok = true;
