@@ -9,8 +9,34 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msgs shape_msgs actionlib_msgs
-  sensor_msgs std_srvs)
+# NPS_ROS=OFF leaves out catkin, the interfaces and the nodes: the sanitizer build needs only the
+# core, the tools and the tests, and does not spend its time compiling the ROS parts.
+option(NPS_ROS "Build the ROS interfaces and nodes" ON)
+# Compile the core, the tools and the gtests with AddressSanitizer and UndefinedBehaviorSanitizer.
+option(NPS_SANITIZE "Build with -fsanitize=address,undefined (use clang)" OFF)
+# Build the libFuzzer targets of test/fuzz (needs clang).
+option(NPS_FUZZ "Build the libFuzzer targets of test/fuzz (clang only)" OFF)
+if(NPS_SANITIZE)
+  # Every undefined behaviour stops the test that hit it, so ctest cannot pass over one.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(NPS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "NPS_FUZZ needs clang (CXX=clang++): libFuzzer is part of clang")
+  endif()
+  # Coverage feedback from the whole core, not only from the fuzz entry points.
+  set(NPS_CORE_FUZZ_FLAGS -fsanitize=fuzzer-no-link)
+endif()
+
+if(NPS_ROS)
+  find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msgs shape_msgs actionlib_msgs
+    sensor_msgs std_srvs)
+else()
+  # Where catkin would put the programs, so the tests find them at the same place.
+  set(CATKIN_DEVEL_PREFIX ${CMAKE_CURRENT_BINARY_DIR}/devel)
+  set(CATKIN_PACKAGE_BIN_DESTINATION lib/${PROJECT_NAME})
+endif()
 find_package(Eigen3 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(assimp REQUIRED)
@@ -22,12 +48,14 @@ find_package(fcl REQUIRED)
 find_package(octomap REQUIRED)
 find_package(urdfdom REQUIRED)
 
-add_message_files(DIRECTORY msg FILES SurfaceReport.msg GcodeChunk.msg PrinterStatus.msg)
-add_service_files(DIRECTORY srv FILES Slice.srv)
-add_action_files(DIRECTORY action FILES Slice.action)
-generate_messages(DEPENDENCIES std_msgs geometry_msgs shape_msgs actionlib_msgs sensor_msgs)
-catkin_package(CATKIN_DEPENDS message_runtime std_msgs geometry_msgs shape_msgs actionlib_msgs
-  sensor_msgs std_srvs)
+if(NPS_ROS)
+  add_message_files(DIRECTORY msg FILES SurfaceReport.msg GcodeChunk.msg PrinterStatus.msg)
+  add_service_files(DIRECTORY srv FILES Slice.srv)
+  add_action_files(DIRECTORY action FILES Slice.action)
+  generate_messages(DEPENDENCIES std_msgs geometry_msgs shape_msgs actionlib_msgs sensor_msgs)
+  catkin_package(CATKIN_DEPENDS message_runtime std_msgs geometry_msgs shape_msgs actionlib_msgs
+    sensor_msgs std_srvs)
+endif()
 
 # The core never includes ROS. Debian installs ROS headers in /usr/include, so include paths
 # cannot keep them out; this check fails the build instead when a core file names one.
@@ -54,7 +82,7 @@ foreach(module ${NPS_MODULES})
   add_library(nps_${module} STATIC ${MODULE_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/src/common/empty.cpp)
   add_dependencies(nps_${module} check_core_has_no_ros)
   target_include_directories(nps_${module} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-  target_compile_options(nps_${module} PRIVATE -Wall -Wextra)
+  target_compile_options(nps_${module} PRIVATE -Wall -Wextra ${NPS_CORE_FUZZ_FLAGS})
   target_link_libraries(nps_${module} PUBLIC Eigen3::Eigen PkgConfig::POLYCLIPPING TBB::tbb
     assimp::assimp yaml-cpp Threads::Threads)
   foreach(dep ${NPS_DEPS_${module}})
@@ -118,7 +146,25 @@ if(CATKIN_ENABLE_TESTING OR NOT DEFINED CATKIN_ENABLE_TESTING)
   endforeach()
 endif()
 
+# libFuzzer targets: test/fuzz/<name>_fuzz.cpp -> fuzz_<name>, run by scripts/test_sanitizers
+# and bench/fuzz on the seeds of test/fuzz/corpus/<name>/.
+if(NPS_FUZZ)
+  file(GLOB FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/fuzz/*_fuzz.cpp)
+  foreach(fuzz_source ${FUZZ_SOURCES})
+    get_filename_component(fuzz_name ${fuzz_source} NAME_WE)
+    string(REGEX REPLACE "_fuzz$" "" fuzz_name ${fuzz_name})
+    add_executable(fuzz_${fuzz_name} ${fuzz_source})
+    target_compile_options(fuzz_${fuzz_name} PRIVATE -Wall -Wextra)
+    target_link_options(fuzz_${fuzz_name} PRIVATE -fsanitize=fuzzer)
+    target_include_directories(fuzz_${fuzz_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test)
+    target_link_libraries(fuzz_${fuzz_name} PRIVATE nps_core nps_driver)
+    set_target_properties(fuzz_${fuzz_name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fuzz)
+  endforeach()
+endif()
+
 install(TARGETS nps_slice nps_virtual_printer RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+if(NPS_ROS)
 install(DIRECTORY config urdf launch models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 # --- ROS node ---
@@ -158,3 +204,4 @@ install(TARGETS printer_driver_node stream_gcode RUNTIME DESTINATION ${CATKIN_PA
 # The rostests (test/ros/slice_service.test, test/ros/markers.test, test/ros/slice_action.test and
 # the printer_*.test of the driver) run from scripts/test, after ctest.
 # --- end ROS node ---
+endif()

@@ -1,0 +1,1 @@
+inherits: generic_marlin

@@ -1,0 +1,2 @@
+- layer_height_mm
+- 0.2

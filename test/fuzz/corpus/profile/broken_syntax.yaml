@@ -1,0 +1,1 @@
+layer_height_mm: [0.2

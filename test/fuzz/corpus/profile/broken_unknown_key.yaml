@@ -1,0 +1,1 @@
+layer_hieght_mm: 0.2
