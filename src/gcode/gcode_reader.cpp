@@ -165,12 +165,17 @@ class GcodeReading {
           e_register_ += filament;
           break;
         case 'F':
-          if (word.value <= 0.0) fail("feedrate F must be above 0");
+          // A positive F so small that mm/s rounds to 0 would make every later move take forever.
+          if (word.value <= 0.0 || value / 60.0 <= 0.0) fail("feedrate F must be above 0");
           feedrate_mm_s_ = value / 60.0;
           break;
         default: break;  // S, P, ... of firmware extensions do not move anything
       }
     }
+    // Each number is finite, but relative moves, inches and E add up: the estimate and the
+    // printed-height map cannot work with a head at infinity.
+    if (!target.allFinite() || !std::isfinite(e_register_) || !std::isfinite(e_total_ + filament))
+      fail("the move takes a coordinate or E beyond the range of numbers; positions must stay finite");
     const bool moves_axis = target != position_;
     if (!moves_axis && filament == 0.0) return;
     GcodeMove move;
@@ -201,6 +206,8 @@ class GcodeReading {
       if (word.letter == 'Z') position_.z() = value;
       if (word.letter == 'E') e_register_ = value;
     }
+    if (!position_.allFinite() || !std::isfinite(e_register_))
+      fail("G92 sets a coordinate or E beyond the range of numbers; positions must stay finite");
   }
 
   // Homing puts the named axes (all when none is named) at 0; the value after a letter is ignored.

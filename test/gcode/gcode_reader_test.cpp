@@ -3,6 +3,7 @@
 
 #include "nonplanar_slicer/common/error.hpp"
 #include "nonplanar_slicer/gcode/gcode_reader.hpp"
+#include "support/input_error_expectation.hpp"
 
 namespace nps {
 namespace {
@@ -78,6 +79,24 @@ TEST(GcodeReader, BadInputNamesTheLine) {
   EXPECT_THROW(read_gcode_text("G2 X10 Y10 I5 J0\n"), InputError);
   EXPECT_THROW(read_gcode_text("G1 X1 F0\n"), InputError);
   EXPECT_THROW(read_gcode_text(";WIDTH:wide\n"), InputError);
+}
+
+// Found by fuzz_gcode: every number was finite, but two relative moves of 300 nines summed to
+// infinity and a tiny positive F rounded to 0 mm/s, and the time estimate then computed with them.
+TEST(GcodeReader, PositionsThatOverflowAreErrorsNamingTheLine) {
+  const std::string huge(308, '9');
+  EXPECT_TRUE(testing::throws_input_error([&] { read_gcode_text("G91\nG1 X" + huge + "\nG1 X" + huge + "\n", "big.gcode"); },
+                                          {"big.gcode", "line 3", "finite"}));
+  EXPECT_TRUE(testing::throws_input_error([&] { read_gcode_text("G20\nG1 Y" + std::string(307, '9') + "\n"); },
+                                          {"line 2", "finite"}));
+  EXPECT_TRUE(testing::throws_input_error([&] { read_gcode_text("M83\nG1 E" + huge + "\nG1 E" + huge + "\n"); },
+                                          {"line 3", "finite"}));
+  EXPECT_TRUE(testing::throws_input_error([&] { read_gcode_text("G20\nG92 Z" + std::string(307, '9') + "\n"); },
+                                          {"line 2", "G92"}));
+  EXPECT_TRUE(testing::throws_input_error([] { read_gcode_text("G1 X1 F0." + std::string(322, '0') + "5\n"); },
+                                          {"line 1", "feedrate F must be above 0"}));
+  // Large but representable positions still read.
+  EXPECT_NO_THROW(read_gcode_text("G91\nG1 X1" + std::string(300, '0') + "\nG1 X-1" + std::string(300, '0') + "\n"));
 }
 
 }  // namespace
