@@ -13,6 +13,7 @@
 #include <sys/mman.h>
 #include <unistd.h>
 
+#include "declared_counts.hpp"
 #include "nonplanar_slicer/common/error.hpp"
 #include "nonplanar_slicer/io/mesh_reader.hpp"
 
@@ -123,7 +124,10 @@ FacetSoup read_mesh_file(const std::string& path, const MeshLimits& limits) {
     throw InputError("mesh file '" + path + "' has the unknown extension '" + extension +
                      "'; supported formats are " + supported_formats());
   const std::uintmax_t size = checked_file_size(path, limits);
-  if (assimp_format) return read_with_assimp(path, limits);
+  if (assimp_format) {
+    check_declared_counts(path, extension, size);
+    return read_with_assimp(path, limits);
+  }
   return read_stl_file(path, size, limits);
 }
 

@@ -1,0 +1,15 @@
+// Checks the element counts PLY and OFF headers declare against the file size, before assimp allocates from them.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace nps {
+
+// Throws InputError naming 'path' when the header of the PLY or OFF file 'path' (of 'file_size'
+// bytes; 'extension' in lower case) declares more elements than the file has room for: assimp
+// allocates arrays sized by these counts before it reads a single element, so a 300-byte file
+// announcing four billion vertices would ask for 48 GB. Other formats pass unchecked.
+void check_declared_counts(const std::string& path, const std::string& extension, std::uintmax_t file_size);
+
+}  // namespace nps
