@@ -134,7 +134,9 @@ void VirtualPrinter::process(const std::string& raw, double now_s) {
     refuse("checksum mismatch");
     return;
   }
-  current_.emplace();
+  // Not emplace(): clang judges the nested struct not default-constructible while the class is
+  // still incomplete (its member initialisers), so optional::emplace() is refused there.
+  current_ = RunningLine{};
   current_->line = line;
   current_->lose_ok = may_fault && faults_.lose_ok(position);
   if (may_fault && options_.busy_seconds > 0 && faults_.stall(position)) {
