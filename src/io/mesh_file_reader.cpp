@@ -74,12 +74,35 @@ FacetSoup read_stl_file(const std::string& path, std::uintmax_t size, const Mesh
   }
 }
 
+// Sets each mesh's primitive types from its faces. Debian's assimp keeps its internal asserts, and
+// its triangulation aborts the process when a mesh is marked as holding polygons it does not hold.
+void recompute_primitive_types(aiScene& scene) {
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    aiMesh& mesh = *scene.mMeshes[m];
+    unsigned types = 0;
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+      const unsigned n = mesh.mFaces[f].mNumIndices;
+      types |= n == 1 ? aiPrimitiveType_POINT
+                      : n == 2 ? aiPrimitiveType_LINE : n == 3 ? aiPrimitiveType_TRIANGLE : aiPrimitiveType_POLYGON;
+    }
+    mesh.mPrimitiveTypes = types;
+  }
+}
+
 FacetSoup read_with_assimp(const std::string& path, const MeshLimits& limits) {
   Assimp::Importer importer;
+  // Validation turns broken structures (indices past the vertices, faces without indices) into an
+  // error before a post-processing step trips over them: an OFF file with a NUL inside a face
+  // (found by fuzz_mesh_file) left a face without indices, and triangulation aborted the process
+  // in an assert.
+  const aiScene* imported = importer.ReadFile(path, aiProcess_ValidateDataStructure);
+  if (!imported || !imported->mRootNode)
+    throw InputError("mesh file '" + path + "' cannot be read: " + importer.GetErrorString());
+  // The importer owns the scene and the post-processing below changes it in place anyway.
+  recompute_primitive_types(*const_cast<aiScene*>(imported));
   // Pre-transforming bakes the node transforms in, so the facets land where the file places them.
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices |
-                aiProcess_SortByPType);
+  const aiScene* scene = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                                      aiProcess_PreTransformVertices | aiProcess_SortByPType);
   if (!scene || !scene->mRootNode)
     throw InputError("mesh file '" + path + "' cannot be read: " + importer.GetErrorString());
   std::size_t triangle_count = 0;
@@ -100,6 +123,9 @@ FacetSoup read_with_assimp(const std::string& path, const MeshLimits& limits) {
       if (face.mNumIndices != 3) continue;  // points and lines carry no surface
       std::array<Vec3f, 3> corners;
       for (int c = 0; c < 3; ++c) {
+        if (face.mIndices[c] >= mesh->mNumVertices)
+          throw InputError("mesh file '" + path + "': a face refers to vertex " + std::to_string(face.mIndices[c]) +
+                           " of a mesh with " + std::to_string(mesh->mNumVertices) + " vertices");
         const aiVector3D& p = mesh->mVertices[face.mIndices[c]];
         corners[static_cast<std::size_t>(c)] = Vec3f(p.x, p.y, p.z);
         if (!corners[static_cast<std::size_t>(c)].allFinite())
