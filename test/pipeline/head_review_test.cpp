@@ -72,8 +72,11 @@ TEST(HeadReview, FanShroudFacingAwayFromAWallPrintsButFacingItDoesNot) {
   cone.collision_model = CollisionModel::Cone;
   PrintConfig cone_turned = cone;
   cone_turned.rotation_deg = {0, 0, 180};
-  const NonplanarSurface* ca = sloped_surface(Slicer(cone).plan(ramp_with_wall()));
-  const NonplanarSurface* cb = sloped_surface(Slicer(cone_turned).plan(ramp_with_wall()));
+  // The results are kept: the surfaces point into them.
+  const SliceResult cone_result = Slicer(cone).plan(ramp_with_wall());
+  const SliceResult cone_turned_result = Slicer(cone_turned).plan(ramp_with_wall());
+  const NonplanarSurface* ca = sloped_surface(cone_result);
+  const NonplanarSurface* cb = sloped_surface(cone_turned_result);
   ASSERT_NE(ca, nullptr);
   ASSERT_NE(cb, nullptr);
   EXPECT_EQ(ca->verdict, cb->verdict);
