@@ -74,14 +74,19 @@ FacetSoup read_stl_file(const std::string& path, std::uintmax_t size, const Mesh
   }
 }
 
-// Sets each mesh's primitive types from its faces. Debian's assimp keeps its internal asserts, and
-// its triangulation aborts the process when a mesh is marked as holding polygons it does not hold.
-void recompute_primitive_types(aiScene& scene) {
+// Rejects faces without corners and sets each mesh's primitive types from its faces. Debian's
+// assimp keeps its internal asserts, and its triangulation aborts the process when a mesh is
+// marked as holding polygons it does not hold, or holds faces of no corners at all (a PLY face
+// line cut short, found by fuzz_mesh_file).
+void check_faces(aiScene& scene, const std::string& path) {
   for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
     aiMesh& mesh = *scene.mMeshes[m];
     unsigned types = 0;
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
       const unsigned n = mesh.mFaces[f].mNumIndices;
+      if (n == 0 || !mesh.mFaces[f].mIndices)
+        throw InputError("mesh file '" + path + "': face #" + std::to_string(f + 1) +
+                         " has no corners; a face lists its corners, three or more for a surface");
       types |= n == 1 ? aiPrimitiveType_POINT
                       : n == 2 ? aiPrimitiveType_LINE : n == 3 ? aiPrimitiveType_TRIANGLE : aiPrimitiveType_POLYGON;
     }
@@ -99,7 +104,7 @@ FacetSoup read_with_assimp(const std::string& path, const MeshLimits& limits) {
   if (!imported || !imported->mRootNode)
     throw InputError("mesh file '" + path + "' cannot be read: " + importer.GetErrorString());
   // The importer owns the scene and the post-processing below changes it in place anyway.
-  recompute_primitive_types(*const_cast<aiScene*>(imported));
+  check_faces(*const_cast<aiScene*>(imported), path);
   // Pre-transforming bakes the node transforms in, so the facets land where the file places them.
   const aiScene* scene = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
                                                       aiProcess_PreTransformVertices | aiProcess_SortByPType);

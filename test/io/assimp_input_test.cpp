@@ -23,6 +23,18 @@ TEST(AssimpInput, OffFaceCutByNulBytesIsAnErrorNotAnAbort) {
   EXPECT_TRUE(throws_input_error([&] { load_mesh(path, nullptr); }, {path, "cannot be read"}));
 }
 
+// Found by fuzz_mesh_file: a face line cut short ("3oat x") gives a face of no corners, which
+// passed assimp's validation and made its triangulation abort the process.
+TEST(AssimpInput, PlyFaceWithoutCornersIsAnErrorNotAnAbort) {
+  TempFolder folder;
+  const std::string path = folder.write(
+      "cut.ply",
+      "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 4\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
+      "3 0 2 1\n3 0 1 3\n3oat x\nproperty float y\n 0 3 2\n3 1 2 3\n");
+  EXPECT_TRUE(throws_input_error([&] { load_mesh(path, nullptr); }, {path, "has no corners"}));
+}
+
 TEST(AssimpInput, ObjFaceIndexPastTheVerticesIsAnError) {
   TempFolder folder;
   const std::string path = folder.write("far.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 99\n");
