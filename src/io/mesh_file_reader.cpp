@@ -13,7 +13,7 @@
 #include <sys/mman.h>
 #include <unistd.h>
 
-#include "declared_counts.hpp"
+#include "mesh_header_check.hpp"
 #include "nonplanar_slicer/common/error.hpp"
 #include "nonplanar_slicer/io/mesh_reader.hpp"
 
@@ -156,7 +156,7 @@ FacetSoup read_mesh_file(const std::string& path, const MeshLimits& limits) {
                      "'; supported formats are " + supported_formats());
   const std::uintmax_t size = checked_file_size(path, limits);
   if (assimp_format) {
-    check_declared_counts(path, extension, size);
+    check_mesh_header(path, extension, size);
     return read_with_assimp(path, limits);
   }
   return read_stl_file(path, size, limits);

@@ -1,5 +1,5 @@
-// check_declared_counts: the counts in PLY and OFF headers must fit the bytes that follow them.
-#include "declared_counts.hpp"
+// check_mesh_header: PLY headers hold only the format's lines, and PLY and OFF counts fit the bytes that follow them.
+#include "mesh_header_check.hpp"
 
 #include <cctype>
 #include <charconv>
@@ -42,6 +42,11 @@ std::optional<std::uint64_t> parse_count(const std::string& word) {
                    "); the counts must match the data that follows");
 }
 
+[[noreturn]] void fail_ply_line(const std::string& path, std::size_t number, const std::string& line) {
+  throw InputError("mesh file '" + path + "': PLY header line " + std::to_string(number) + " '" + line.substr(0, 40) +
+                   "' is none of ply, format, comment, obj_info, element, property, end_header");
+}
+
 // "element <name> <count>" lines, each followed by its "property" lines, up to "end_header".
 // Every property of every element takes at least one byte, in binary and in ASCII files.
 void check_ply(const std::string& path, const std::string& head, std::uintmax_t file_size) {
@@ -59,12 +64,21 @@ void check_ply(const std::string& path, const std::string& head, std::uintmax_t 
                  "each of their " + std::to_string(per_element) + " properties takes at least one byte");
     in_element = false;
   };
-  while (std::getline(lines, line)) {
+  std::size_t number = 0;
+  bool ended = false;
+  while (!ended && std::getline(lines, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
     std::istringstream words(line);
     std::string keyword;
     words >> keyword;
-    if (keyword == "end_header") break;
+    if (number == 1 && keyword != "ply")
+      throw InputError("mesh file '" + path + "' does not start with 'ply'; a PLY file does");
+    ended = keyword == "end_header";
     if (keyword == "property") ++properties;
+    const bool known = keyword == "ply" || keyword == "format" || keyword == "comment" || keyword == "obj_info" ||
+                       keyword == "element" || keyword == "property" || ended;
+    if (!known) fail_ply_line(path, number, line);
     if (keyword != "element") continue;
     close_element();
     std::string count_word;
@@ -75,6 +89,9 @@ void check_ply(const std::string& path, const std::string& head, std::uintmax_t 
     properties = 0;
     in_element = true;
   }
+  if (!ended)
+    throw InputError("mesh file '" + path + "': the PLY header has no end_header line in its first " +
+                     std::to_string(kHeaderBytes / 1024) + " KB");
   close_element();
 }
 
@@ -107,7 +124,7 @@ void check_off(const std::string& path, const std::string& head, std::uintmax_t 
 
 }  // namespace
 
-void check_declared_counts(const std::string& path, const std::string& extension, std::uintmax_t file_size) {
+void check_mesh_header(const std::string& path, const std::string& extension, std::uintmax_t file_size) {
   if (extension == ".ply") check_ply(path, read_head(path), file_size);
   if (extension == ".off") check_off(path, read_head(path), file_size);
 }
