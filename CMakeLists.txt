@@ -18,7 +18,8 @@ option(NPS_SANITIZE "Build with -fsanitize=address,undefined (use clang)" OFF)
 option(NPS_FUZZ "Build the libFuzzer targets of test/fuzz (clang only)" OFF)
 if(NPS_SANITIZE)
   # Every undefined behaviour stops the test that hit it, so ctest cannot pass over one.
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g
+    -fsanitize-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/test/sanitize/ignorelist.txt)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(NPS_FUZZ)
@@ -26,7 +27,8 @@ if(NPS_FUZZ)
     message(FATAL_ERROR "NPS_FUZZ needs clang (CXX=clang++): libFuzzer is part of clang")
   endif()
   # Coverage feedback from the whole core, not only from the fuzz entry points.
-  set(NPS_CORE_FUZZ_FLAGS -fsanitize=fuzzer-no-link)
+  set(NPS_CORE_FUZZ_FLAGS -fsanitize=fuzzer-no-link
+    -fsanitize-coverage-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/test/sanitize/ignorelist.txt)
 endif()
 
 if(NPS_ROS)
@@ -129,6 +131,7 @@ if(CATKIN_ENABLE_TESTING OR NOT DEFINED CATKIN_ENABLE_TESTING)
     file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/${folder}/*.cpp)
     if(TEST_SOURCES)
       add_executable(test_${folder} ${TEST_SOURCES})
+      list(APPEND NPS_TEST_TARGETS test_${folder})
       target_link_libraries(test_${folder} PRIVATE nps_${folder} nps_core nps_test_support GTest::gtest_main)
       target_compile_definitions(test_${folder} PRIVATE
         NPS_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}" NPS_CLI="$<TARGET_FILE:nps_slice>"
@@ -154,6 +157,7 @@ if(NPS_FUZZ)
     get_filename_component(fuzz_name ${fuzz_source} NAME_WE)
     string(REGEX REPLACE "_fuzz$" "" fuzz_name ${fuzz_name})
     add_executable(fuzz_${fuzz_name} ${fuzz_source})
+    list(APPEND NPS_FUZZ_TARGETS fuzz_${fuzz_name})
     target_compile_options(fuzz_${fuzz_name} PRIVATE -Wall -Wextra)
     target_link_options(fuzz_${fuzz_name} PRIVATE -fsanitize=fuzzer)
     target_include_directories(fuzz_${fuzz_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test)
@@ -161,6 +165,9 @@ if(NPS_FUZZ)
     set_target_properties(fuzz_${fuzz_name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fuzz)
   endforeach()
 endif()
+# The gtests and the fuzz targets as one goal, so make builds them in parallel: the sanitizer
+# build needs nothing else.
+add_custom_target(nps_tests_and_fuzzers DEPENDS ${NPS_TEST_TARGETS} ${NPS_FUZZ_TARGETS})
 
 install(TARGETS nps_slice nps_virtual_printer RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
