@@ -14,6 +14,7 @@
 #include <sys/mman.h>
 #include <unistd.h>
 
+#include "mesh_header_check.hpp"
 #include "nonplanar_slicer/common/error.hpp"
 #include "nonplanar_slicer/io/mesh_reader.hpp"
 #include "ply_header.hpp"
@@ -77,12 +78,40 @@ FacetSoup read_stl_file(const std::string& path, std::uintmax_t size, const Mesh
   }
 }
 
+// Rejects faces without corners and sets each mesh's primitive types from its faces. Debian's
+// assimp keeps its internal asserts, and its triangulation aborts the process when a mesh is
+// marked as holding polygons it does not hold, or holds faces of no corners at all (a PLY face
+// line cut short, found by fuzz_mesh_file).
+void check_faces(aiScene& scene, const std::string& path) {
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    aiMesh& mesh = *scene.mMeshes[m];
+    unsigned types = 0;
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+      const unsigned n = mesh.mFaces[f].mNumIndices;
+      if (n == 0 || !mesh.mFaces[f].mIndices)
+        throw InputError("mesh file '" + path + "': face #" + std::to_string(f + 1) +
+                         " has no corners; a face lists its corners, three or more for a surface");
+      types |= n == 1 ? aiPrimitiveType_POINT
+                      : n == 2 ? aiPrimitiveType_LINE : n == 3 ? aiPrimitiveType_TRIANGLE : aiPrimitiveType_POLYGON;
+    }
+    mesh.mPrimitiveTypes = types;
+  }
+}
+
 FacetSoup read_with_assimp(const std::string& path, const MeshLimits& limits) {
   Assimp::Importer importer;
+  // Validation turns broken structures (indices past the vertices, faces without indices) into an
+  // error before a post-processing step trips over them: an OFF file with a NUL inside a face
+  // (found by fuzz_mesh_file) left a face without indices, and triangulation aborted the process
+  // in an assert.
+  const aiScene* imported = importer.ReadFile(path, aiProcess_ValidateDataStructure);
+  if (!imported || !imported->mRootNode)
+    throw InputError("mesh file '" + path + "' cannot be read: " + importer.GetErrorString());
+  // The importer owns the scene and the post-processing below changes it in place anyway.
+  check_faces(*const_cast<aiScene*>(imported), path);
   // Pre-transforming bakes the node transforms in, so the facets land where the file places them.
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices |
-                aiProcess_SortByPType);
+  const aiScene* scene = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                                      aiProcess_PreTransformVertices | aiProcess_SortByPType);
   if (!scene || !scene->mRootNode)
     throw InputError("mesh file '" + path + "' cannot be read: " + importer.GetErrorString());
   std::size_t triangle_count = 0;
@@ -104,6 +133,9 @@ FacetSoup read_with_assimp(const std::string& path, const MeshLimits& limits) {
       if (face.mNumIndices != 3) continue;  // points and lines carry no surface
       std::array<Vec3f, 3> corners;
       for (int c = 0; c < 3; ++c) {
+        if (face.mIndices[c] >= mesh->mNumVertices)
+          throw InputError("mesh file '" + path + "': a face refers to vertex " + std::to_string(face.mIndices[c]) +
+                           " of a mesh with " + std::to_string(mesh->mNumVertices) + " vertices");
         const aiVector3D& p = mesh->mVertices[face.mIndices[c]];
         corners[static_cast<std::size_t>(c)] = Vec3f(p.x, p.y, p.z);
         if (!corners[static_cast<std::size_t>(c)].allFinite())
@@ -129,7 +161,10 @@ FacetSoup read_mesh_file(const std::string& path, const MeshLimits& limits) {
                      "'; supported formats are " + supported_formats());
   const std::uintmax_t size = checked_file_size(path, limits);
   if (extension == ".ply") check_ply_header(path, size, limits);
-  if (assimp_format) return read_with_assimp(path, limits);
+  if (assimp_format) {
+    check_mesh_header(path, extension, size);
+    return read_with_assimp(path, limits);
+  }
   return read_stl_file(path, size, limits);
 }
 
