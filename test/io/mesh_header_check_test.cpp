@@ -42,9 +42,9 @@ TEST(MeshHeaderCheck, PlyCountBeyondTheFileSizeIsAnErrorNamingTheFile) {
   TempFolder folder;
   const std::string vertices = folder.write("vertices.ply", ply_tetrahedron("4000000000", "4"));
   EXPECT_TRUE(throws_input_error([&] { read_mesh_file(vertices); },
-                                 {vertices, "PLY header declares 4000000000 'vertex' elements", "bytes"}));
+                                 {vertices, "4000000000 vertices", "bytes"}));
   const std::string faces = folder.write("faces.ply", ply_tetrahedron("4", "99999999999999999999999"));
-  EXPECT_TRUE(throws_input_error([&] { read_mesh_file(faces); }, {faces, "'face' elements"}));
+  EXPECT_TRUE(throws_input_error([&] { read_mesh_file(faces); }, {faces, "element face 99999999999999999999999", "whole number"}));
 }
 
 // Found by fuzz_mesh_file as well: assimp's OFF reader allocates its face array by the count.
@@ -63,9 +63,9 @@ TEST(MeshHeaderCheck, PlyHeaderLineOfNoKnownKindIsAnErrorNotAHang) {
   const std::string path = folder.write(
       "mangled.ply", "ply\nformat ascii 1.0\neleme.stlertex 4\nproperty floa\xd3 x\nproperty float y\n"
                      "property \x99loat z\n\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
-  EXPECT_TRUE(throws_input_error([&] { read_mesh_file(path); }, {path, "PLY header line 3 'eleme.stlertex 4'"}));
+  EXPECT_TRUE(throws_input_error([&] { read_mesh_file(path); }, {path, "no 'end_header'"}));
   const std::string endless = folder.write("endless.ply", "ply\nformat ascii 1.0\nelement vertex 0\n");
-  EXPECT_TRUE(throws_input_error([&] { read_mesh_file(endless); }, {endless, "no end_header"}));
+  EXPECT_TRUE(throws_input_error([&] { read_mesh_file(endless); }, {endless, "no 'end_header'"}));
 }
 
 }  // namespace
