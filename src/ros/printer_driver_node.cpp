@@ -155,12 +155,9 @@ bool PrinterDriverNode::OnPause(std_srvs::Trigger::Request&, std_srvs::Trigger::
     return true;
   }
   host_.pause();
-  message_ = "paused by printer/pause after line " + std::to_string(host_.acknowledged_job_lines()) +
-             " of job '" + assembler_.job_id() + "'";
-  ROS_INFO("printer_driver_node: %s", message_.c_str());
-  response.success = true;
-  response.message = message_;
-  Wake();
+  Done("paused by printer/pause after line " + std::to_string(host_.acknowledged_job_lines()) + " of job '" +
+           assembler_.job_id() + "'",
+       response);
   return true;
 }
 
@@ -171,12 +168,9 @@ bool PrinterDriverNode::OnResume(std_srvs::Trigger::Request&, std_srvs::Trigger:
     return true;
   }
   host_.resume();
-  message_ = "resumed by printer/resume at line " + std::to_string(host_.acknowledged_job_lines()) +
-             " of job '" + assembler_.job_id() + "'";
-  ROS_INFO("printer_driver_node: %s", message_.c_str());
-  response.success = true;
-  response.message = message_;
-  Wake();
+  Done("resumed by printer/resume at line " + std::to_string(host_.acknowledged_job_lines()) + " of job '" +
+           assembler_.job_id() + "'",
+       response);
   return true;
 }
 
@@ -189,13 +183,18 @@ bool PrinterDriverNode::OnCancel(std_srvs::Trigger::Request&, std_srvs::Trigger:
   host_.cancel();
   assembler_.close_job();
   unacknowledged_.clear();
-  message_ = "job '" + assembler_.job_id() + "' cancelled by printer/cancel after line " +
-             std::to_string(host_.acknowledged_job_lines());
-  ROS_WARN("printer_driver_node: %s", message_.c_str());
-  response.success = true;
-  response.message = message_;
-  Wake();
+  Done("job '" + assembler_.job_id() + "' cancelled by printer/cancel after line " +
+           std::to_string(host_.acknowledged_job_lines()),
+       response);
   return true;
+}
+
+void PrinterDriverNode::Done(const std::string& what, std_srvs::Trigger::Response& response) {
+  message_ = what;
+  ROS_INFO("printer_driver_node: %s", what.c_str());
+  response.success = true;
+  response.message = what;
+  Wake();
 }
 
 bool PrinterDriverNode::OnEmergencyStop(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& response) {

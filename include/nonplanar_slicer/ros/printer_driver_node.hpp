@@ -79,6 +79,9 @@ class PrinterDriverNode {
   void PublishIfDue(double now_s);
   // Wakes the serial thread from poll().
   void Wake();
+  // Answers a service call that did 'what': status message, log, reply, and a wake-up of the
+  // serial thread (mutex_ held).
+  void Done(const std::string& what, std_srvs::Trigger::Response& response);
 
   ros::NodeHandle nh_;
   PrinterDriverOptions options_;
