@@ -310,24 +310,38 @@ void SlicerNode::PublishMarkers(const nps::SliceResult& result) {
   marker_pub_.publish(markers);
 }
 
-void SlicerNode::RunJob(const Slice::Request& request, const std::string& job_id,
-                        const nps::ProgressCallback& progress, Slice::Response& response) {
+void SlicerNode::CheckPrinterReady() const {
   // No driver, no stream: the driver latches its status, so one arrives soon after it is up.
-  if (request.stream_to_printer) {
-    const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(kDriverStatusWaitS);
-    while (!streamer_->last_status() && ros::WallTime::now() < give_up && ros::ok()) ros::WallDuration(0.05).sleep();
-    if (!streamer_->last_status()) {
-      throw nps::InputError("stream_to_printer: no printer driver publishes " + nh_.resolveName("printer/status") +
-                            " (none heard for " + std::to_string(static_cast<int>(kDriverStatusWaitS)) +
-                            " s); start one, e.g. roslaunch nonplanar_slicer driver.launch port:=/dev/ttyACM0");
-    }
+  const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(kDriverStatusWaitS);
+  while (!streamer_->last_status() && ros::WallTime::now() < give_up && ros::ok()) ros::WallDuration(0.05).sleep();
+  if (!streamer_->last_status()) {
+    throw nps::InputError("stream_to_printer: no printer driver publishes " + nh_.resolveName("printer/status") +
+                          " (none heard for " + std::to_string(static_cast<int>(kDriverStatusWaitS)) +
+                          " s); start one, e.g. roslaunch nonplanar_slicer driver.launch port:=/dev/ttyACM0");
   }
   // A printer prints one job at a time: refuse before slicing rather than after.
-  if (request.stream_to_printer && streamer_->outcome() == GcodeStreamer::Outcome::kRunning) {
+  if (streamer_->outcome() == GcodeStreamer::Outcome::kRunning) {
     throw nps::InputError("stream_to_printer: the printer is still busy with " + streaming_job_ +
                           "; wait until it is done, or cancel it (rosservice call " +
                           nh_.resolveName("printer/cancel") + ")");
   }
+}
+
+std::string SlicerNode::StreamToPrinter(const std::string& job_id, const std::string& gcode_path) {
+  std::ifstream in(gcode_path);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  // The node's start time in the id keeps it apart from the same job number of an earlier run
+  // of this node, which the driver may still remember.
+  const std::string stream_id = ros::this_node::getName() + "/" + job_id + "@" + std::to_string(started_at_s_);
+  streamer_->Start(stream_id, std::move(lines));
+  streaming_job_ = stream_id;
+  return stream_id;
+}
+
+void SlicerNode::RunJob(const Slice::Request& request, const std::string& job_id,
+                        const nps::ProgressCallback& progress, Slice::Response& response) {
+  if (request.stream_to_printer) CheckPrinterReady();
   const std::string package_dir = nps::default_package_dir();
   const std::string profile = request.profile.empty() ? default_profile_ : request.profile;
   nps::PrintConfig config =
@@ -385,16 +399,9 @@ void SlicerNode::RunJob(const Slice::Request& request, const std::string& job_id
   response.message = "sliced " + (mesh_path.empty() ? std::string("the mesh") : mesh_path) +
                      " with profile '" + profile + "'";
   if (request.stream_to_printer) {
-    std::ifstream in(gcode_path);
-    std::vector<std::string> lines;
-    for (std::string line; std::getline(in, line);) lines.push_back(line);
-    // The node's start time in the id keeps it apart from the same job number of an earlier run
-    // of this node, which the driver may still remember.
-    const std::string stream_id = ros::this_node::getName() + "/" + job_id + "@" + std::to_string(started_at_s_);
-    streamer_->Start(stream_id, std::move(lines));
-    streaming_job_ = stream_id;
-    response.message += "; streaming to " + nh_.resolveName("printer/gcode") + " as job " + stream_id +
-                        " (progress on " + nh_.resolveName("printer/status") + ")";
+    response.message += "; streaming to " + nh_.resolveName("printer/gcode") + " as job " +
+                        StreamToPrinter(job_id, gcode_path) + " (progress on " +
+                        nh_.resolveName("printer/status") + ")";
   }
   for (const std::string& note : result.notes) response.message += "; " + note;
 }

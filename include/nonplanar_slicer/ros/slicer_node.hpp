@@ -66,6 +66,11 @@ class SlicerNode {
   // Slices 'request' into 'response' (throws for bad input, nps::Cancelled when cancelled).
   void RunJob(const Slice::Request& request, const std::string& job_id,
               const nps::ProgressCallback& progress, Slice::Response& response);
+  // Throws nps::InputError unless a printer driver is heard and no stream of ours still runs
+  // (stream_to_printer, before slicing).
+  void CheckPrinterReady() const;
+  // Streams the G-code file 'gcode_path' of job 'job_id' to the driver; returns the stream's id.
+  std::string StreamToPrinter(const std::string& job_id, const std::string& gcode_path);
   // Publishes print_bed -> part ('part_pose') and, with ~publish_bed_frame, world -> print_bed
   // (identity).
   void PublishTransforms(const geometry_msgs::Pose& part_pose);
