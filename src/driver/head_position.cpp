@@ -2,6 +2,8 @@
 // millimetres (G0/G1/G28/G92, G90/G91, G20/G21) and the layer from the slicer's ;LAYER_CHANGE comments.
 #include "nonplanar_slicer/driver/head_position.hpp"
 
+#include "nonplanar_slicer/common/text.hpp"
+
 #include <cctype>
 #include <cstdlib>
 #include <optional>
@@ -9,12 +11,6 @@
 
 namespace nps::driver {
 namespace {
-
-std::string_view trim(std::string_view text) {
-  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.front()))) text.remove_prefix(1);
-  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.remove_suffix(1);
-  return text;
-}
 
 // The command part of a line: up to ';', with '(...)' comments removed, upper-cased.
 std::string command_of(std::string_view raw) {
@@ -55,7 +51,7 @@ std::optional<double> word_value(const std::string& command, char letter, bool* 
 void HeadPosition::on_acknowledged_line(std::string_view raw_line) {
   const std::size_t semicolon = raw_line.find(';');
   if (semicolon != std::string_view::npos) {
-    const std::string_view comment = trim(raw_line.substr(semicolon + 1));
+    const std::string_view comment = trim_space(raw_line.substr(semicolon + 1));
     if (comment == "LAYER_CHANGE") ++layer_;
   }
   on_command(command_of(raw_line));
@@ -69,7 +65,7 @@ void HeadPosition::start_job() {
 }
 
 void HeadPosition::on_command(std::string_view command_view) {
-  const std::string command(trim(command_view));
+  const std::string command(trim_space(command_view));
   if (command.empty() || command[0] != 'G') return;
   char* end = nullptr;
   const long code = std::strtol(command.c_str() + 1, &end, 10);

@@ -1,6 +1,8 @@
 // parse_printer_reply: Marlin's replies, in the spellings Marlin versions and forks use.
 #include "nonplanar_slicer/driver/printer_reply.hpp"
 
+#include "nonplanar_slicer/common/text.hpp"
+
 #include <cctype>
 #include <charconv>
 #include <cstdlib>
@@ -9,12 +11,6 @@
 namespace nps::driver {
 
 namespace {
-
-std::string_view trim(std::string_view text) {
-  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.front()))) text.remove_prefix(1);
-  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.remove_suffix(1);
-  return text;
-}
 
 bool starts_with_no_case(std::string_view text, std::string_view prefix) {
   if (text.size() < prefix.size()) return false;
@@ -34,7 +30,7 @@ bool contains_no_case(std::string_view text, std::string_view part) {
 }
 
 std::optional<std::uint32_t> parse_line_number(std::string_view text) {
-  text = trim(text);
+  text = trim_space(text);
   if (!text.empty() && (text.front() == 'N' || text.front() == 'n')) text.remove_prefix(1);
   std::uint32_t value = 0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
@@ -52,7 +48,7 @@ std::optional<std::uint32_t> parse_resend(std::string_view line) {
   } else {
     return std::nullopt;
   }
-  rest = trim(rest);
+  rest = trim_space(rest);
   if (!rest.empty() && rest.front() == ':') rest.remove_prefix(1);
   return parse_line_number(rest);
 }
@@ -132,7 +128,7 @@ void parse_ok(std::string_view rest, PrinterReply& reply) {
 
 PrinterReply parse_printer_reply(std::string_view raw) {
   PrinterReply reply;
-  const std::string_view line = trim(raw);
+  const std::string_view line = trim_space(raw);
   if (line == "ok" || starts_with_no_case(line, "ok ")) {
     parse_ok(line.substr(2), reply);
     return reply;
@@ -147,7 +143,7 @@ PrinterReply parse_printer_reply(std::string_view raw) {
     return reply;
   }
   if (starts_with_no_case(line, "error:")) {
-    reply.error = std::string(trim(line.substr(6)));
+    reply.error = std::string(trim_space(line.substr(6)));
     return reply;
   }
   if (const auto resend = parse_resend(line)) {
@@ -156,7 +152,7 @@ PrinterReply parse_printer_reply(std::string_view raw) {
   }
   std::string_view body = line;
   if (starts_with_no_case(line, "echo:")) {
-    body = trim(line.substr(5));
+    body = trim_space(line.substr(5));
     reply.echo = std::string(body);
   }
   if (starts_with_no_case(body, "busy:")) {
