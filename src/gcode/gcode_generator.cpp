@@ -241,6 +241,14 @@ class GcodeGeneration {
       writer_.set_type(type);
       last_type_ = type;
     }
+    // Which nonplanar shell a path belongs to, for G-code readers that judge the surfaces.
+    const std::string shell = path.nonplanar ? "surface " + std::to_string(path.surface_id) + " depth " +
+                                                   format_number(path.surface_depth_mm, 3)
+                                             : "none";
+    if (shell != last_shell_) {
+      writer_.write_line(";NONPLANAR:" + shell);
+      last_shell_ = shell;
+    }
     if (path.width_mm != last_width_mm_) {
       writer_.write_line(";WIDTH:" + format_number(path.width_mm, 3));
       writer_.set_width(path.width_mm);
@@ -287,6 +295,7 @@ class GcodeGeneration {
   const double z_speed_mm_s_;
   std::vector<GcodeMove> start_moves_;
   std::string last_type_;
+  std::string last_shell_ = "none";
   double last_width_mm_ = -1.0;
   double last_height_mm_ = -1.0;
 };
