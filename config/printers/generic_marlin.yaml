@@ -60,3 +60,8 @@ end_gcode: |
 # real head of printhead_urdf in FCL against an OctoMap of the printed volume; cone or urdf alone
 collision_model: both
 printhead_urdf: urdf/e3d_slim.urdf
+# The cone of both is the E3D V6 nozzle's (its flank rises at 42.7 degrees for 3 mm; the code's
+# default too); above it the URDF's heater block, fan duct and carriage judge. The thesis's
+# 8 degree cone of a whole Ultimaker 2 head would allow no slope above 8 degrees.
+printhead_cone_angle_deg: 40
+printhead_cone_height_mm: 3

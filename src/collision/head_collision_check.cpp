@@ -15,6 +15,7 @@
 #include "nonplanar_slicer/collision/fcl_geometry.hpp"
 #include "nonplanar_slicer/collision/printed_volume.hpp"
 #include "nonplanar_slicer/common/error.hpp"
+#include "shape_underside.hpp"
 #include "top_height_grid.hpp"
 
 namespace nps {
@@ -91,41 +92,6 @@ void fill_windows(Underside& u, int window) {
     }
 }
 
-// Clips the triangle 'a, b, c' to the XY rectangle 'lo'..'hi' and returns the lowest Z of what
-// is left (+infinity: nothing). A plane's lowest point over a polygon is one of its corners.
-double lowest_over_rect(const Vec3& a, const Vec3& b, const Vec3& c, const Vec2& lo, const Vec2& hi) {
-  std::vector<Vec3> poly = {a, b, c}, next;
-  for (int side = 0; side < 4; ++side) {
-    const int axis = side / 2;
-    const double bound = side % 2 == 0 ? lo[axis] : hi[axis];
-    const double sign = side % 2 == 0 ? 1.0 : -1.0;  // inside: sign * (p - bound) >= 0
-    next.clear();
-    for (std::size_t i = 0; i < poly.size(); ++i) {
-      const Vec3& p = poly[i];
-      const Vec3& q = poly[(i + 1) % poly.size()];
-      const double dp = sign * (p[axis] - bound), dq = sign * (q[axis] - bound);
-      if (dp >= 0.0) next.push_back(p);
-      if ((dp >= 0.0) != (dq >= 0.0)) next.push_back(p + (q - p) * (dp / (dp - dq)));
-    }
-    poly.swap(next);
-    if (poly.empty()) return kInf;
-  }
-  double lowest = kInf;
-  for (const Vec3& p : poly) lowest = std::min(lowest, p.z());
-  return lowest;
-}
-
-// The box of 'object' as it is placed: its geometry's own box turned with it. FCL's
-// computeAABB() answers a rotated cylinder with the box of its sphere (a 300 mm rod then
-// covers the whole print), which would defeat every cull.
-fcl::AABBd placed_box(const fcl::CollisionObjectd& object) {
-  const fcl::AABBd& local = object.collisionGeometry()->aabb_local;
-  const Eigen::Isometry3d& pose = object.getTransform();
-  const Vec3 centre = pose * local.center();
-  const Vec3 half = pose.linear().cwiseAbs() * (0.5 * (local.max_ - local.min_));
-  return fcl::AABBd(centre - half, centre + half);
-}
-
 // The underside of 'object' placed with the tip at the origin; meshes cell by cell, other
 // shapes as their box's bottom. Too wide a shape gets none (its lookup would cost more than
 // the coarse cull saves).
@@ -139,28 +105,14 @@ Underside make_underside(const fcl::CollisionObjectd& object, double cell_mm, do
   u.rows = static_cast<int>(std::ceil((box.max_.y() - box.min_.y()) / cell_mm)) + 1;
   if (u.columns * u.rows > kMaxCells) return u;
   u.relative = object.getTransform();
-  const auto* mesh = dynamic_cast<const fcl::BVHModel<fcl::OBBRSSd>*>(object.collisionGeometry().get());
+  // Other shapes cover their whole box, so the whole grid (one cell wider) takes the box's bottom.
+  const CellPatch patch = lowest_over_cells(object, u.min_xy, cell_mm, u.columns, u.rows);
+  const bool mesh = dynamic_cast<const fcl::BVHModel<fcl::OBBRSSd>*>(object.collisionGeometry().get()) != nullptr;
   u.lowest.assign(static_cast<std::size_t>(u.columns) * u.rows, mesh ? kInf : box.min_.z());
-  if (mesh) {
-    for (int t = 0; t < mesh->num_tris; ++t) {
-      const fcl::Triangle& tri = mesh->tri_indices[t];
-      const Vec3 a = u.relative * mesh->vertices[tri[0]], b = u.relative * mesh->vertices[tri[1]],
-                 c = u.relative * mesh->vertices[tri[2]];
-      const Vec2 lo = a.head<2>().cwiseMin(b.head<2>()).cwiseMin(c.head<2>());
-      const Vec2 hi = a.head<2>().cwiseMax(b.head<2>()).cwiseMax(c.head<2>());
-      const int c0 = static_cast<int>(std::floor((lo.x() - u.min_xy.x()) / cell_mm));
-      const int c1 = static_cast<int>(std::floor((hi.x() - u.min_xy.x()) / cell_mm));
-      const int r0 = static_cast<int>(std::floor((lo.y() - u.min_xy.y()) / cell_mm));
-      const int r1 = static_cast<int>(std::floor((hi.y() - u.min_xy.y()) / cell_mm));
-      for (int r = std::max(0, r0); r <= std::min(u.rows - 1, r1); ++r) {
-        for (int cc = std::max(0, c0); cc <= std::min(u.columns - 1, c1); ++cc) {
-          const Vec2 cell_lo = u.min_xy + Vec2(cc, r) * cell_mm;
-          double& low = u.lowest[static_cast<std::size_t>(r) * u.columns + cc];
-          low = std::min(low, lowest_over_rect(a, b, c, cell_lo, cell_lo + Vec2::Constant(cell_mm)));
-        }
-      }
-    }
-  }
+  for (int r = 0; r < patch.rows; ++r)
+    for (int c = 0; c < patch.columns; ++c)
+      u.lowest[static_cast<std::size_t>(r + patch.r0) * u.columns + (c + patch.c0)] =
+          patch.lowest[static_cast<std::size_t>(r) * patch.columns + c];
   // A voxel column spans voxel / cell_mm cells, one more where it straddles a cell border, and
   // one more for rounding: the window errs on the low (safe) side.
   fill_windows(u, static_cast<int>(std::ceil(voxel_mm / cell_mm - 1e-9)) + 2);

@@ -22,6 +22,8 @@ constexpr double kPi = 3.14159265358979323846;
 // keep their own heights.
 constexpr double kHeightMapCellMm = 0.25;
 constexpr double kHeightMapMarginMm = 2.0;
+// Rings of the head up to this radius are looked up cell by cell, wider ones by blocks.
+constexpr double kExactRingMm = 4.5;
 // Beads this far below the lowest travel still count, for rounding and bead height.
 constexpr double kHeightMapFloorMarginMm = 1.0;
 // How far a lifted travel stays above the highest material it crosses when that material is
@@ -59,16 +61,45 @@ bool has_command(const std::string& gcode, std::initializer_list<const char*> co
   return false;
 }
 
+// A ring of the head around the nozzle: within 'radius_mm' of the tip (and beyond the ring
+// before), no part of the head is lower than 'lowest_mm' above the tip.
+struct HeadRing {
+  double radius_mm;
+  double lowest_mm;
+};
+
+// The head's rings of doubling radius from 1 mm, each one cell wider on both sides (material
+// and head are known to a cell); none without a head.
+std::vector<HeadRing> head_rings(const HeadUnderside* head) {
+  std::vector<HeadRing> rings;
+  if (!head) return rings;
+  const double cell = head->cell_mm();
+  const double reach = head->reach_cells() * cell;
+  for (double inner = 0.0, outer = 1.0; inner < reach + cell; inner = outer, outer *= 2.0) {
+    float lowest = HeadUnderside::kNone;
+    const int r = std::min(head->radius_cells(), static_cast<int>(std::ceil(outer / cell)) + 1);
+    for (int dy = -r; dy <= r; ++dy)
+      for (int dx = -r; dx <= r; ++dx) {
+        const double d = std::hypot(dx, dy) * cell;
+        if (d >= inner - cell && d <= outer + cell) lowest = std::min(lowest, head->lowest(dx, dy));
+      }
+    if (lowest != HeadUnderside::kNone) rings.push_back({outer + cell, lowest});
+  }
+  return rings;
+}
+
 // Writes one print: owns the writer and the state that spans layers (type, width, height).
 class GcodeGeneration {
  public:
-  GcodeGeneration(const PrintConfig& config, std::ostream& out, PrintedHeightMap height_map)
+  GcodeGeneration(const PrintConfig& config, std::ostream& out, PrintedHeightMap height_map,
+                  std::vector<HeadRing> head_rings)
       : config_(config),
         writer_(out, config.use_relative_e_distances),
         printed_(std::move(height_map)),
         nozzle_radius_mm_(0.5 * std::max(config.nozzle_diameter_mm, config.extrusion_width_mm)),
         filament_area_mm2_(kPi * 0.25 * config.filament_diameter_mm * config.filament_diameter_mm),
-        z_speed_mm_s_(std::min(config.travel_speed_mm_s, config.machine_max_feedrate_z_mm_s)) {}
+        z_speed_mm_s_(std::min(config.travel_speed_mm_s, config.machine_max_feedrate_z_mm_s)),
+        head_rings_(std::move(head_rings)) {}
 
   void write_start() {
     const std::string start = fill_gcode_template(config_.start_gcode, config_, "start_gcode");
@@ -225,6 +256,15 @@ class GcodeGeneration {
     if (known) {
       const double highest = printed_.max_height_near(position, target, nozzle_radius_mm_);
       if (highest > std::max(cruise, position.z())) cruise = highest + kTravelClearanceMm;
+      // The rest of the head, around the nozzle, over material beside the way.
+      for (const HeadRing& ring : head_rings_) {
+        // Small rings cell by cell; wide ones by blocks, which err on the high side.
+        const double highest_in_ring = ring.radius_mm <= kExactRingMm
+                                           ? printed_.max_height_near(position, target, ring.radius_mm)
+                                           : printed_.max_height_around(position, target, ring.radius_mm);
+        const double need = highest_in_ring - ring.lowest_mm;
+        if (need > std::max(cruise, position.z())) cruise = need + kTravelClearanceMm;
+      }
     }
     const double safe_z = known ? std::max(position.z(), cruise + lift) : cruise + lift;
     if (!known || safe_z > position.z()) move_z(safe_z);
@@ -294,6 +334,7 @@ class GcodeGeneration {
   const double filament_area_mm2_;
   const double z_speed_mm_s_;
   std::vector<GcodeMove> start_moves_;
+  std::vector<HeadRing> head_rings_;
   std::string last_type_;
   std::string last_shell_ = "none";
   double last_width_mm_ = -1.0;
@@ -322,10 +363,10 @@ double extrusion_cross_section_mm2(double width_mm, double height_mm) {
 }
 
 GcodeStats generate_gcode(const std::vector<LayerToolpaths>& layers, const PrintConfig& config,
-                          std::ostream& out, const ProgressCallback& progress) {
+                          std::ostream& out, const ProgressCallback& progress, const HeadUnderside* head) {
   PrintedHeightMap height_map = PrintedHeightMap::covering(layers, kHeightMapCellMm, kHeightMapMarginMm);
   height_map.set_floor(lowest_travel_z(layers) - kHeightMapFloorMarginMm);
-  GcodeGeneration generation(config, out, std::move(height_map));
+  GcodeGeneration generation(config, out, std::move(height_map), head_rings(head));
   generation.write_start();
   const int layer_count = static_cast<int>(layers.size());
   for (int i = 0; i < layer_count; ++i) {

@@ -33,6 +33,8 @@ PrintedHeightMap::PrintedHeightMap(const Vec2& min_xy, const Vec2& max_xy, doubl
   columns_ = static_cast<int>(std::floor(size.x() / cell_mm_)) + 1;
   rows_ = static_cast<int>(std::floor(size.y() / cell_mm_)) + 1;
   height_.assign(static_cast<std::size_t>(columns_) * rows_, kNothing);
+  block_columns_ = (columns_ + kBlockCells - 1) / kBlockCells;
+  block_max_.assign(static_cast<std::size_t>(block_columns_) * ((rows_ + kBlockCells - 1) / kBlockCells), kNothing);
 }
 
 PrintedHeightMap PrintedHeightMap::covering(const std::vector<LayerToolpaths>& layers,
@@ -87,6 +89,8 @@ void PrintedHeightMap::mark_pending() {
   for (const Bead& bead : pending_) {
     for_each_cell_near(bead.from, bead.to, bead.radius_mm, [this](std::size_t cell, double, double high) {
       height_[cell] = std::max(height_[cell], high);
+      const std::size_t block = (cell / columns_ / kBlockCells) * block_columns_ + (cell % columns_) / kBlockCells;
+      block_max_[block] = std::max(block_max_[block], high);
     });
   }
   pending_.clear();
@@ -101,6 +105,24 @@ double PrintedHeightMap::max_height_near(const Vec3& from, const Vec3& to, doubl
   for_each_cell_near(from, to, radius_mm, [this, &highest](std::size_t cell, double, double) {
     highest = std::max(highest, height_[cell]);
   });
+  return highest;
+}
+
+double PrintedHeightMap::max_height_around(const Vec3& from, const Vec3& to, double radius_mm) {
+  if (highest_ <= std::min(from.z(), to.z()) + kToleranceMm) return highest_;
+  if (height_.empty()) return kNothing;
+  mark_pending();
+  const double block_mm = kBlockCells * cell_mm_;
+  const Vec2 lo = from.head<2>().cwiseMin(to.head<2>()) - Vec2::Constant(radius_mm) - origin_;
+  const Vec2 hi = from.head<2>().cwiseMax(to.head<2>()) + Vec2::Constant(radius_mm) - origin_;
+  const int block_rows = static_cast<int>(block_max_.size()) / block_columns_;
+  const int c0 = std::max(0, static_cast<int>(std::floor(lo.x() / block_mm)));
+  const int c1 = std::min(block_columns_ - 1, static_cast<int>(std::floor(hi.x() / block_mm)));
+  const int r0 = std::max(0, static_cast<int>(std::floor(lo.y() / block_mm)));
+  const int r1 = std::min(block_rows - 1, static_cast<int>(std::floor(hi.y() / block_mm)));
+  double highest = kNothing;
+  for (int r = r0; r <= r1; ++r)
+    for (int c = c0; c <= c1; ++c) highest = std::max(highest, block_max_[static_cast<std::size_t>(r) * block_columns_ + c]);
   return highest;
 }
 

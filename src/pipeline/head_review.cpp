@@ -1,9 +1,12 @@
-// Turning URDF head collisions into cuts of the nonplanar surfaces.
+// The printhead as the pipeline asks it: underside, FCL review options, collisions in words.
 #include "nonplanar_slicer/pipeline/head_review.hpp"
 
 #include <cstdio>
 
-#include "nonplanar_slicer/geometry/polygon_ops.hpp"
+#include <algorithm>
+#include <cmath>
+
+#include "nonplanar_slicer/collision/printer_underside.hpp"
 
 namespace nps {
 
@@ -27,48 +30,26 @@ std::string describe(const HeadCollision& c) {
   return text;
 }
 
-void add_head_cuts(const std::vector<HeadCollision>& collisions, double radius_mm,
-                   std::map<int, HeadCut>& cuts) {
-  std::map<int, Polygons> discs;
-  for (const HeadCollision& c : collisions) {
-    if (c.surface_id < 0) continue;
-    HeadCut& cut = cuts[c.surface_id];
-    if (cut.reason.empty()) cut.reason = describe(c);
-    const std::vector<Vec3>& tips = c.all_tips_mm.empty() ? std::vector<Vec3>{c.tip_mm} : c.all_tips_mm;
-    for (const Vec3& tip : tips) {
-      // A 16-gon is round enough for a cut that is itself a safety margin.
-      Polygon disc;
-      for (int k = 0; k < 16; ++k) {
-        const double a = 2.0 * M_PI * k / 16.0;
-        disc.push_back(scaled_point(tip.x() + radius_mm * std::cos(a), tip.y() + radius_mm * std::sin(a)));
-      }
-      discs[c.surface_id].push_back(std::move(disc));
-    }
+std::unique_ptr<HeadUnderside> make_head_underside(const PrintConfig& config, const PrinterModel* printer,
+                                                   const BoundingBox3& part) {
+  const double cell = config.collision_voxel_mm;
+  const Vec3 size = part.size();
+  // No offset longer than the part's diagonal can join two points of it.
+  const int radius = static_cast<int>(std::ceil(std::hypot(size.x(), size.y()) / cell)) + 2;
+  auto head = std::make_unique<HeadUnderside>(cell, radius);
+  double tip_radius = 2.0 * config.nozzle_diameter_mm;
+  const double tip_height = config.collision_tip_clearance_mm;
+  if (config.collision_model != CollisionModel::Urdf) {
+    add_cone(*head, config.printhead_cone_angle_deg, config.printhead_cone_height_mm);
+    tip_radius = std::max(tip_radius, tip_height / std::tan(config.printhead_cone_angle_deg * M_PI / 180.0));
   }
-  for (auto& [id, polygons] : discs) cuts[id].area = union_ex(cuts[id].area, union_ex(polygons));
-}
-
-void apply_head_cuts(const std::map<int, HeadCut>& cuts, double min_area_mm2,
-                     std::vector<NonplanarSurface>& surfaces) {
-  for (NonplanarSurface& s : surfaces) {
-    const auto cut = cuts.find(s.id);
-    if (cut == cuts.end() || s.verdict == SurfaceVerdict::Rejected) continue;
-    s.projection = diff_ex(s.projection, cut->second.area);
-    s.kept_area_mm2 = area_mm2(s.projection);
-    char text[400];
-    if (s.kept_area_mm2 >= min_area_mm2) {
-      s.verdict = SurfaceVerdict::Clipped;
-      std::snprintf(text, sizeof text, "printhead: %s: clipped to %.1f of %.1f mm2", cut->second.reason.c_str(),
-                    s.kept_area_mm2, s.area_mm2);
-    } else {
-      s.verdict = SurfaceVerdict::Rejected;
-      std::snprintf(text, sizeof text, "printhead: %s: %.1f mm2 left, below nonplanar_min_area_mm2 %.1f",
-                    cut->second.reason.c_str(), s.kept_area_mm2, min_area_mm2);
-      s.projection.clear();
-      s.kept_area_mm2 = 0.0;
-    }
-    s.reason = s.reason.empty() ? text : s.reason + "; " + text;
+  if (config.collision_model != CollisionModel::Cone && printer) {
+    // A voxel lower: the FCL review of the toolpaths rounds the printed beads up to its voxels,
+    // and should agree.
+    add_printer_links(*head, *printer, 0.5 * (part.min + part.max), config.collision_voxel_mm);
   }
+  head->set_tip_zone(tip_radius, tip_height);
+  return head;
 }
 
 }  // namespace nps

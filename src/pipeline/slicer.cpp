@@ -16,8 +16,8 @@
 #include "nonplanar_slicer/common/error.hpp"
 #include "nonplanar_slicer/geometry/polygon_ops.hpp"
 #include "nonplanar_slicer/io/mesh_reader.hpp"
-#include "nonplanar_slicer/nonplanar/layer_collision_check.hpp"
 #include "nonplanar_slicer/nonplanar/make_room.hpp"
+#include "nonplanar_slicer/nonplanar/reachability.hpp"
 #include "nonplanar_slicer/nonplanar/shell_toolpaths.hpp"
 #include "nonplanar_slicer/pipeline/head_review.hpp"
 #include "nonplanar_slicer/slicing/classify_surfaces.hpp"
@@ -93,8 +93,9 @@ std::vector<PlanarPath> first_layer_adhesion(const PrintConfig& config, const Ex
   return paths;
 }
 
-// Finds, checks and makes room for the nonplanar surfaces; notes say why when none is printed.
-RoomPlan plan_nonplanar(const PrintConfig& c, const TriangleMesh& mesh, const std::map<int, HeadCut>& cuts,
+// Finds the nonplanar surfaces, keeps what 'head' can reach of them and makes room for them;
+// notes say why when none is printed.
+RoomPlan plan_nonplanar(const PrintConfig& c, const TriangleMesh& mesh, const HeadUnderside* head,
                         SliceResult& result) {
   if (!c.nonplanar_layers) return {};
   if (c.top_solid_layers == 0) {
@@ -107,17 +108,15 @@ RoomPlan plan_nonplanar(const PrintConfig& c, const TriangleMesh& mesh, const st
   find.min_area_mm2 = c.nonplanar_min_area_mm2;
   find.resolution_mm = c.resolution_mm;
   result.surfaces = find_candidate_surfaces(mesh, find);
-  ConeCheckOptions cone;
-  cone.cone_angle_deg = c.printhead_cone_angle_deg;
-  cone.cone_height_mm = c.printhead_cone_height_mm;
-  cone.min_area_mm2 = c.nonplanar_min_area_mm2;
-  cone.resolution_mm = c.resolution_mm;
-  if (c.collision_model != CollisionModel::Urdf) {
-    for (NonplanarSurface& s : result.surfaces) {
-      if (s.verdict != SurfaceVerdict::Rejected) check_layer_collisions(s, result.layers, result.slices, cone);
-    }
+  ReachabilityResult reach;
+  if (head) {
+    ReachabilityOptions options;
+    options.shells = c.top_solid_layers;
+    options.shell_height_mm = c.layer_height_mm;
+    options.min_area_mm2 = c.nonplanar_min_area_mm2;
+    reach = check_reachability(mesh, result.layers, result.slices, result.surfaces, *head, options);
+    result.reachability_passes = reach.passes;
   }
-  apply_head_cuts(cuts, c.nonplanar_min_area_mm2, result.surfaces);
   const auto printed = std::count_if(result.surfaces.begin(), result.surfaces.end(),
                                      [](const NonplanarSurface& s) { return s.verdict != SurfaceVerdict::Rejected; });
   if (result.surfaces.empty()) {
@@ -132,8 +131,15 @@ RoomPlan plan_nonplanar(const PrintConfig& c, const TriangleMesh& mesh, const st
     result.notes.push_back(only_flat ? "nonplanar: the part's upward surfaces are flat, which planar layers print exactly"
                                      : "nonplanar: every candidate surface was rejected (see the report); sliced planar");
   }
-  return make_room(mesh, result.layers, result.slices, result.surfaces, c.top_solid_layers, c.layer_height_mm,
-                   c.resolution_mm);
+  RoomPlan room = make_room(mesh, result.layers, result.slices, result.surfaces, c.top_solid_layers, c.layer_height_mm,
+                            c.resolution_mm);
+  // A lower shell the head cannot print where the top shell above it can: left out there.
+  for (const ShellHole& hole : reach.shell_holes) {
+    for (NonplanarShell& shell : room.shells) {
+      if (shell.surface_id == hole.surface_id && shell.shell == hole.shell) shell.area = diff_ex(shell.area, hole.area);
+    }
+  }
+  return room;
 }
 
 }  // namespace
@@ -152,10 +158,6 @@ std::string printhead_urdf_path(const PrintConfig& config, const std::string& pa
   return !urdf.empty() && urdf[0] == '/' ? urdf : package_dir + "/" + urdf;
 }
 
-struct Slicer::HeadCuts {
-  std::map<int, HeadCut> by_surface;
-};
-
 Slicer::Slicer(PrintConfig config, const std::string& package_dir) : config_(std::move(config)) {
   validate(config_);
   if (config_.nonplanar_layers && config_.collision_model != CollisionModel::Cone) {
@@ -168,9 +170,6 @@ void Slicer::use_printer(std::shared_ptr<const PrinterModel> printer) {
   if (printer_ && printer) printer_ = std::move(printer);
 }
 
-// Rounds of the head review: clip, plan again; after the last, surfaces still hit are dropped.
-constexpr int kHeadReviewRounds = 3;
-
 SliceResult Slicer::plan(TriangleMesh mesh, const ProgressCallback& caller_progress) const {
   const auto started = std::chrono::steady_clock::now();
   const Deadline deadline(config_.max_slicing_time_s);
@@ -181,49 +180,32 @@ SliceResult Slicer::plan(TriangleMesh mesh, const ProgressCallback& caller_progr
   };
   report_progress(progress, {"place", 0.05, -1});
   place_part(mesh, config_);
-  HeadCuts cuts;
-  std::vector<HeadCollision> first_collisions;
-  for (int round = 0;; ++round) {
-    SliceResult result = plan_once(mesh, progress, deadline, cuts);
-    const bool any_printed = std::any_of(result.surfaces.begin(), result.surfaces.end(), [](const NonplanarSurface& s) {
-      return s.verdict != SurfaceVerdict::Rejected;
-    });
-    std::vector<HeadCollision> collisions;
-    if (printer_ && any_printed) {
-      report_progress(progress, {"head review", 0.85, -1});
-      HeadCheckOptions options = head_check_options(config_);
-      options.save_volume_bt = save_volume_bt_;
-      options.volume_cube_mm = volume_cube_mm_;
-      collisions = check_head_collisions(result.toolpaths, *printer_, options, &result.printed_volume);
-    }
-    if (round == 0) first_collisions = collisions;
-    const bool surfaces_hit = std::any_of(collisions.begin(), collisions.end(),
-                                          [](const HeadCollision& c) { return c.surface_id >= 0; });
-    if (!surfaces_hit || round > kHeadReviewRounds) {
-      result.head_collisions = first_collisions;
-      result.head_review_rounds = round;
-      if (surfaces_hit) result.notes.push_back("printhead: collisions remain after the head review: " + describe(collisions.front()));
-      for (NonplanarSurface& s : result.surfaces) s.facets = {};
-      result.slicing_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-      return result;
-    }
-    if (round == kHeadReviewRounds) {
-      // Still colliding after clipping: give those surfaces up entirely.
-      for (const HeadCollision& c : collisions) {
-        for (const NonplanarSurface& s : result.surfaces) {
-          if (s.id == c.surface_id) cuts.by_surface[s.id] = {s.found_projection, describe(c)};
-        }
-      }
-    } else {
-      // The cut reaches a line width past each colliding nozzle position, and a sample
-      // spacing further so the positions between the samples are covered too.
-      add_head_cuts(collisions, config_.extrusion_width_mm + config_.collision_sample_spacing_mm, cuts.by_surface);
-    }
+  SliceResult result = plan_once(mesh, progress, deadline);
+  const bool any_printed = std::any_of(result.surfaces.begin(), result.surfaces.end(), [](const NonplanarSurface& s) {
+    return s.verdict != SurfaceVerdict::Rejected;
+  });
+  // The reachability check already kept only what the URDF head clears. The review in FCL
+  // against an OctoMap of the toolpaths runs when its printed volume is wanted (markers, a
+  // saved .bt) and reports what it finds; it cuts nothing.
+  if (printer_ && any_printed && (volume_cube_mm_ > 0.0 || !save_volume_bt_.empty())) {
+    report_progress(progress, {"head review", 0.85, -1});
+    HeadCheckOptions options = head_check_options(config_);
+    options.save_volume_bt = save_volume_bt_;
+    options.volume_cube_mm = volume_cube_mm_;
+    // The G-code's travels differ from the review's model of them: they rise over the whole
+    // head (generate_gcode), which the G-code replay of the tests judges.
+    options.check_travel = false;
+    result.head_collisions = check_head_collisions(result.toolpaths, *printer_, options, &result.printed_volume);
+    if (!result.head_collisions.empty())
+      result.notes.push_back("printhead: the FCL review finds " + describe(result.head_collisions.front()));
   }
+  for (NonplanarSurface& s : result.surfaces) s.facets = {};
+  result.slicing_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return result;
 }
 
 SliceResult Slicer::plan_once(const TriangleMesh& mesh, const ProgressCallback& progress,
-                              const Deadline& deadline, const HeadCuts& cuts) const {
+                              const Deadline& deadline) const {
   SliceResult result;
   const PrintConfig& c = config_;
   result.part_bounds = mesh.bounds();
@@ -250,7 +232,8 @@ SliceResult Slicer::plan_once(const TriangleMesh& mesh, const ProgressCallback& 
   check_something_to_print(result, c);
 
   report_progress(progress, {"nonplanar", 0.3, -1});
-  const RoomPlan room = plan_nonplanar(c, mesh, cuts.by_surface, result);
+  if (c.nonplanar_layers) result.head = make_head_underside(c, printer_.get(), result.part_bounds);
+  const RoomPlan room = plan_nonplanar(c, mesh, result.head.get(), result);
 
   report_progress(progress, {"perimeters", 0.4, -1});
   const Point seam_reference = scaled_point(result.part_bounds.max.x(), result.part_bounds.max.y() + 1000.0);
@@ -344,7 +327,7 @@ void Slicer::write_gcode(SliceResult& result, std::ostream& out, const ProgressC
     deadline.check(p.stage);
     return !progress || progress({p.stage, 0.9 + 0.1 * p.fraction, p.layer});
   };
-  result.gcode = generate_gcode(result.toolpaths, config_, out, scaled_progress);
+  result.gcode = generate_gcode(result.toolpaths, config_, out, scaled_progress, result.head.get());
 }
 
 void Slicer::write_gcode(SliceResult& result, const std::string& gcode_path,

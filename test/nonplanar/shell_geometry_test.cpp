@@ -108,7 +108,13 @@ std::vector<ModelCase> surface_models() {
   std::vector<ModelCase> cases;
   PrintConfig plain;
   cases.push_back({"5 degree box", models::make_tilted_box(40.0, 5.0, 5.0), plain});
-  cases.push_back({"15 degree ramp", models::make_ramp(15.0, 20.0, 20.0, 2.0), plain});
+  // The default E3D head's heater block (3 mm up, 12 mm out) meets a 15 degree slope rising
+  // over 20 mm; the nozzle alone does not.
+  PrintConfig nozzle_only;
+  nozzle_only.collision_model = CollisionModel::Cone;
+  nozzle_only.printhead_cone_angle_deg = 45.0;
+  nozzle_only.printhead_cone_height_mm = 7.5;
+  cases.push_back({"15 degree ramp", models::make_ramp(15.0, 20.0, 20.0, 2.0), nozzle_only});
   cases.push_back({"sphere cap block", models::make_sphere_cap_block(60.0, 30.0, 4.0, 30), plain});
   cases.push_back({"sin-cos waves", models::make_sincos_waves(40.0, 2.0, 5.0, 40.0, 40), plain});
   cases.push_back({"quarter sphere", models::make_quarter_sphere(20.0, 3800), plain});

@@ -1,5 +1,5 @@
-// End-to-end tests of the URDF head review: what the real head can print that the cone cannot
-// tell, the gantry rods, and the thesis models the cone accepts.
+// End-to-end tests of the URDF head: what the real head can print that the cone cannot tell,
+// the gantry rods, and that FCL's review of the toolpaths agrees with what was kept.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -47,8 +47,16 @@ const NonplanarSurface* sloped_surface(const SliceResult& r) {
   return nullptr;
 }
 
+// A slicer that also runs the FCL review of the toolpaths (it runs when the printed volume is
+// wanted), so its collisions can be asked.
+Slicer reviewing_slicer(const PrintConfig& config) {
+  Slicer slicer(config, NPS_SOURCE_DIR);
+  slicer.keep_printed_volume(1.0);
+  return slicer;
+}
+
 TEST(HeadReview, FanShroudFacingAwayFromAWallPrintsButFacingItDoesNot) {
-  const Slicer slicer(urdf_config(), NPS_SOURCE_DIR);
+  const Slicer slicer = reviewing_slicer(urdf_config());
   // The Ultimaker 2's fan shroud sticks out on +X: with the wall on -X it faces away.
   const SliceResult away = slicer.plan(ramp_with_wall());
   const NonplanarSurface* a = sloped_surface(away);
@@ -58,14 +66,13 @@ TEST(HeadReview, FanShroudFacingAwayFromAWallPrintsButFacingItDoesNot) {
 
   PrintConfig turned = urdf_config();
   turned.rotation_deg = {0, 0, 180};  // the same part, the wall now on +X
-  const SliceResult facing = Slicer(turned, NPS_SOURCE_DIR).plan(ramp_with_wall());
+  const SliceResult facing = reviewing_slicer(turned).plan(ramp_with_wall());
   const NonplanarSurface* f = sloped_surface(facing);
   ASSERT_NE(f, nullptr);
   EXPECT_NE(f->verdict, SurfaceVerdict::Accepted) << "the shroud would hit the wall";
   EXPECT_NE(f->reason.find("fan_shroud"), std::string::npos) << f->reason;
-  ASSERT_FALSE(facing.head_collisions.empty());
-  EXPECT_EQ(facing.head_collisions.front().link, "fan_shroud");
-  EXPECT_GT(facing.head_review_rounds, 0);
+  // What was kept, FCL finds clear too.
+  for (const HeadCollision& hit : facing.head_collisions) ADD_FAILURE() << describe(hit);
 
   // The cone cannot tell the two apart: it rejects or clips both alike.
   PrintConfig cone = urdf_config();
@@ -89,25 +96,25 @@ TEST(HeadReview, SurfaceTallerThanTheGantryRodsClearanceIsNotPrintedWhole) {
   c.rotation_deg = {0, 0, 180};  // rising towards -X: the fan shroud (on +X) looks downhill
   // A narrow 20 degree ramp rising 40 mm over 110: printing its foot, the rods 35 mm above the
   // tip would sweep through the top of the ramp printed before, far beyond the rest of the head.
-  const SliceResult r = Slicer(c, NPS_SOURCE_DIR).plan(models::make_ramp(20.0, 110.0, 3.0, 2.0));
+  const SliceResult r = reviewing_slicer(c).plan(models::make_ramp(20.0, 110.0, 3.0, 2.0));
   const NonplanarSurface* s = sloped_surface(r);
   ASSERT_NE(s, nullptr);
   EXPECT_NE(s->verdict, SurfaceVerdict::Accepted) << s->reason;
   // The Ultimaker 2's rods hang on its carriages ('y_carriage' carries the rod along X).
-  bool rod_hit = false;
-  for (const HeadCollision& hit : r.head_collisions) rod_hit |= hit.link.find("carriage") != std::string::npos;
-  EXPECT_TRUE(rod_hit) << "a gantry rod must be among the links that hit";
+  EXPECT_NE(s->reason.find("carriage"), std::string::npos) << "a gantry rod must be among the links that hit: "
+                                                          << s->reason;
+  for (const HeadCollision& hit : r.head_collisions) ADD_FAILURE() << describe(hit);
 }
 
-TEST(HeadReview, ThesisModelsTheConeAcceptsHaveNoHeadCollision) {
+TEST(HeadReview, FclFindsNoCollisionInWhatTheReachabilityCheckKeptOnTheThesisModels) {
   PrintConfig c;
   c.collision_model = CollisionModel::Both;
   c.printhead_urdf = "urdf/ultimaker2.urdf";
   for (const TriangleMesh& mesh : {models::make_tilted_box(40.0, 10.0, 5.0), models::make_quarter_sphere(40.0, 3800),
                                    models::make_sphere_cap_block(220.0, 50.0, 5.0, 40)}) {
-    const SliceResult r = Slicer(c, NPS_SOURCE_DIR).plan(mesh);
+    const SliceResult r = reviewing_slicer(c).plan(mesh);
     for (const HeadCollision& hit : r.head_collisions) ADD_FAILURE() << describe(hit);
-    EXPECT_EQ(r.head_review_rounds, 0);
+    EXPECT_GE(r.reachability_passes, 1);
   }
 }
 

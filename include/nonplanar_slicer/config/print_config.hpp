@@ -102,12 +102,12 @@ struct PrintConfig {
   double nonplanar_max_height_mm = 10.0;   // largest z-extent of one surface
   double nonplanar_min_area_mm2 = 20.0;    // smaller surfaces stay planar
   // The printhead as a cone around the nozzle: material above this angle from the tip, up to
-  // this height, would hit the head. Ultimaker 2 whole head: 8 deg up to 50 mm; nozzle only:
-  // 45 deg up to 7.5 mm.
-  double printhead_cone_angle_deg = 8.0;
-  double printhead_cone_height_mm = 50.0;
-  // Both: the fast cone check first, then the real head of printhead_urdf on what survived
-  // (it costs about half the planar slicing time, bench/urdf_check).
+  // this height, would hit the head; no slope steeper than the cone can be printed (thesis
+  // 4.1). Ultimaker 2 whole head: 8 deg up to 50 mm; its nozzle only: 45 deg up to 7.5 mm. The
+  // default is the E3D V6 nozzle of the default URDF (42.7 deg for 3 mm), which judges the rest.
+  double printhead_cone_angle_deg = 40.0;
+  double printhead_cone_height_mm = 3.0;
+  // Both: the cone and the real head of printhead_urdf judge together (reachability check).
   CollisionModel collision_model = CollisionModel::Both;
   // The printer's URDF (relative to the package or absolute); needed by the urdf model. The
   // default is the generic printer's slim head.

@@ -8,6 +8,7 @@
 
 #include "nonplanar_slicer/common/progress.hpp"
 #include "nonplanar_slicer/config/print_config.hpp"
+#include "nonplanar_slicer/geometry/head_underside.hpp"
 #include "nonplanar_slicer/toolpaths/extrusion_path.hpp"
 
 namespace nps {
@@ -50,10 +51,14 @@ std::string fill_gcode_template(const std::string& text, const PrintConfig& conf
 // below the material within a nozzle radius of it. Otherwise it retracts, rises vertically to
 // max(current Z, target Z, layer Z) (or to the highest material along the way plus 0.2 mm when
 // that is higher), adds retract_lift_mm, crosses horizontally, comes down vertically onto the
-// target and unretracts. Moving to a new layer never lowers Z.
+// target and unretracts. Moving to a new layer never lowers Z. With 'head' (its underside, as
+// the reachability check saw it) the cruise height also clears the whole head: in rings of
+// doubling radius around the way, the highest material within the ring's outer radius minus
+// the head's lowest point over the ring.
 // The same input gives byte-identical output.
 // Throws InputError for bad templates, Cancelled when 'progress' asks to stop.
 GcodeStats generate_gcode(const std::vector<LayerToolpaths>& layers, const PrintConfig& config,
-                          std::ostream& out, const ProgressCallback& progress = {});
+                          std::ostream& out, const ProgressCallback& progress = {},
+                          const HeadUnderside* head = nullptr);
 
 }  // namespace nps

@@ -40,6 +40,11 @@ class PrintedHeightMap {
   // nothing is printed there).
   double max_height_near(const Vec3& from, const Vec3& to, double radius_mm);
 
+  // An upper bound of the highest printed Z within 'radius_mm' of the XY segment 'from'..'to',
+  // from blocks of kBlockCells x kBlockCells cells over the segment's box grown by the radius:
+  // cheap for radii of many cells, where max_height_near would visit every cell.
+  double max_height_around(const Vec3& from, const Vec3& to, double radius_mm);
+
   // True when the straight move 'from'..'to' (Z interpolated along it) is nowhere below the
   // material printed within 'radius_mm' of it.
   bool move_stays_above(const Vec3& from, const Vec3& to, double radius_mm);
@@ -47,6 +52,7 @@ class PrintedHeightMap {
   double cell_mm() const { return cell_mm_; }
 
   static constexpr std::size_t kMaxCells = 8u << 20;
+  static constexpr int kBlockCells = 16;
 
  private:
   // Calls 'visit(cell index, lowest Z, highest Z)' of each piece of the segment for every cell
@@ -69,6 +75,8 @@ class PrintedHeightMap {
   int columns_;
   int rows_;
   std::vector<double> height_;  // row-major, -infinity where nothing is printed
+  int block_columns_ = 0;
+  std::vector<double> block_max_;  // the highest of each block of kBlockCells x kBlockCells
 };
 
 }  // namespace nps

@@ -11,6 +11,7 @@
 #include "nonplanar_slicer/common/progress.hpp"
 #include "nonplanar_slicer/config/print_config.hpp"
 #include "nonplanar_slicer/gcode/gcode_generator.hpp"
+#include "nonplanar_slicer/geometry/head_underside.hpp"
 #include "nonplanar_slicer/geometry/polygon.hpp"
 #include "nonplanar_slicer/geometry/triangle_mesh.hpp"
 #include "nonplanar_slicer/nonplanar/nonplanar_surface.hpp"
@@ -41,9 +42,11 @@ struct SliceResult {
   std::vector<ExPolygons> slices;  // per layer, planar part only, for tests and markers
   std::vector<NonplanarSurface> surfaces;  // every candidate with its verdict (facets dropped)
   std::vector<LayerToolpaths> toolpaths;
-  // What the URDF head hit in the first review (the surfaces' reasons tell what was done).
+  // What the FCL review of the toolpaths found (it runs when the printed volume is wanted).
   std::vector<HeadCollision> head_collisions;
-  int head_review_rounds = 0;  // planning rounds the head review asked for
+  int reachability_passes = 0;  // walks of the reachability check until nothing more was cut
+  // The head the reachability check asked; the G-code's travels clear it too (null: none).
+  std::shared_ptr<const HeadUnderside> head;
   // The printed volume the head review saw, coarsened (empty unless keep_printed_volume()).
   PrintedVolumeCubes printed_volume;
   GcodeStats gcode;
@@ -67,8 +70,7 @@ class Slicer {
   // (InputError when either is impossible). Relative URDF paths are taken from 'package_dir'.
   explicit Slicer(PrintConfig config, const std::string& package_dir = default_package_dir());
 
-  // Places 'mesh' and plans its toolpaths (all stages but G-code). When the URDF head finds a
-  // collision, the surfaces it touches are cut and planning runs again.
+  // Places 'mesh' and plans its toolpaths (all stages but G-code).
   SliceResult plan(TriangleMesh mesh, const ProgressCallback& progress = {}) const;
 
   // Judges with 'printer' instead of the config's printhead_urdf (a URDF that came as text,
@@ -93,9 +95,8 @@ class Slicer {
   const PrintConfig& config() const { return config_; }
 
  private:
-  struct HeadCuts;
-  SliceResult plan_once(const TriangleMesh& mesh, const ProgressCallback& progress,
-                        const Deadline& deadline, const HeadCuts& cuts) const;
+  SliceResult plan_once(const TriangleMesh& mesh, const ProgressCallback& progress, const Deadline& deadline) const;
+
 
   PrintConfig config_;
   std::shared_ptr<const PrinterModel> printer_;  // null when the cone alone judges

@@ -1,0 +1,62 @@
+// Where the printhead, with its tip at given points, meets material of a height grid: the
+// exact question of the reachability check, answered block by block.
+#pragma once
+
+#include <vector>
+
+#include "nonplanar_slicer/geometry/head_underside.hpp"
+#include "nonplanar_slicer/nonplanar/cell_grid.hpp"
+
+namespace nps {
+
+// The head's offsets in blocks of kBlock x kBlock cells, each with its lowest underside, so
+// whole blocks of material far below the head are passed over at once.
+class HeadBlocks {
+ public:
+  static constexpr int kBlock = 8;
+  explicit HeadBlocks(const HeadUnderside& head);
+
+  struct Block {
+    int dx0, dy0;  // first offset of the block (multiples of kBlock)
+    float lowest;  // of the head over the block
+  };
+  const std::vector<Block>& blocks() const { return blocks_; }
+  const HeadUnderside& head() const { return head_; }
+  float lowest() const { return lowest_; }
+
+ private:
+  const HeadUnderside& head_;
+  std::vector<Block> blocks_;  // only blocks where some part of the head is
+  float lowest_ = HeadUnderside::kNone;
+};
+
+// Material as the highest top per cell of 'grid' (-infinity: none), with its block maxima.
+class MaterialHeights {
+ public:
+  explicit MaterialHeights(const CellGrid& grid);
+  const CellGrid& grid() const { return grid_; }
+  std::vector<float>& heights() { return heights_; }
+  const std::vector<float>& heights() const { return heights_; }
+  // Recomputes the block maxima after heights() changed.
+  void refresh_blocks();
+  // The highest top over the blocks (bx..bx + 1, by..by + 1) (-infinity off the grid).
+  float max_of_2x2(int bx, int by) const;
+  float highest() const { return highest_; }
+
+ private:
+  CellGrid grid_;
+  int block_columns_ = 0, block_rows_ = 0;
+  std::vector<float> heights_;
+  std::vector<float> block_max_;
+  float highest_ = -HeadUnderside::kNone;
+};
+
+// For every cell 'points[i]' of the grid (tip at height 'tip_z[i]'), sets 'hit_part[i]' to the
+// part of the head (HeadUnderside::part_names index) that meets 'material' there, unless
+// 'hit_part[i]' is already >= 0 (known blocked). Material meets the head at offset d when its
+// top is higher than the tip plus the head's underside at d (columns of material count as
+// solid from below).
+void find_head_hits(const MaterialHeights& material, const HeadBlocks& head, const std::vector<int>& points,
+                    const std::vector<float>& tip_z, std::vector<int>& hit_part);
+
+}  // namespace nps

@@ -1,0 +1,30 @@
+// The URDF printhead's links, rasterised into the head's underside.
+#include "nonplanar_slicer/collision/printer_underside.hpp"
+
+#include <memory>
+
+#include "nonplanar_slicer/collision/fcl_geometry.hpp"
+#include "shape_underside.hpp"
+
+namespace nps {
+
+void add_printer_links(HeadUnderside& head, const PrinterModel& printer, const Vec3& tip_mm, double clearance_mm) {
+  const std::vector<Eigen::Isometry3d> poses = printer.link_poses(tip_mm);
+  const double cell = head.cell_mm();
+  // Offset cells are centred on multiples of the cell size.
+  const Vec2 min_xy = Vec2::Constant(-(head.radius_cells() + 0.5) * cell);
+  const Eigen::Isometry3d to_tip(Eigen::Translation3d(-tip_mm));
+  for (std::size_t l = 0; l < printer.links().size(); ++l) {
+    const PrinterLink& link = printer.links()[l];
+    for (const CollisionShape& shape : link.shapes) {
+      fcl::CollisionObjectd object(to_fcl_geometry(shape));
+      object.setTransform(to_tip * poses[l] * shape.origin);
+      CellPatch patch = lowest_over_cells(object, min_xy, cell, head.side(), head.side());
+      if (placed_box(object).min_.z() > clearance_mm)
+        for (double& z : patch.lowest) z -= clearance_mm;
+      head.add_part("link '" + link.name + "'", patch.c0, patch.r0, patch.columns, patch.rows, patch.lowest);
+    }
+  }
+}
+
+}  // namespace nps

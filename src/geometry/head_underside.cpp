@@ -1,0 +1,103 @@
+// The printhead's underside as an offset grid: the cone, the tip zone, the one-cell widening.
+#include "nonplanar_slicer/geometry/head_underside.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace nps {
+
+HeadUnderside::HeadUnderside(double cell_mm, int radius_cells)
+    : cell_mm_(cell_mm),
+      radius_(std::max(0, radius_cells)),
+      lowest_(static_cast<std::size_t>(2 * radius_ + 1) * static_cast<std::size_t>(2 * radius_ + 1), kNone),
+      part_(lowest_.size(), 0) {}
+
+void HeadUnderside::add_part(const std::string& name, int x0, int y0, int columns, int rows,
+                             const std::vector<double>& lowest_mm) {
+  auto found = std::find(part_names_.begin(), part_names_.end(), name);
+  if (found == part_names_.end()) found = part_names_.insert(part_names_.end(), name);
+  const auto id = static_cast<std::uint8_t>(found - part_names_.begin());
+  const int n = side();
+  for (int r = 0; r < rows; ++r) {
+    const int y = y0 + r;
+    if (y < 0 || y >= n) continue;
+    for (int c = 0; c < columns; ++c) {
+      const int x = x0 + c;
+      if (x < 0 || x >= n) continue;
+      const float z = static_cast<float>(lowest_mm[static_cast<std::size_t>(r) * columns + c]);
+      const std::size_t i = static_cast<std::size_t>(y) * n + x;
+      if (z < lowest_[i]) {
+        lowest_[i] = z;
+        part_[i] = id;
+      }
+    }
+  }
+}
+
+void HeadUnderside::set_tip_zone(double radius_mm, double height_mm) {
+  tip_radius_mm_ = radius_mm;
+  tip_height_mm_ = height_mm;
+  const int r = static_cast<int>(std::ceil(radius_mm / cell_mm_));
+  for (int dy = -r; dy <= r; ++dy)
+    for (int dx = -r; dx <= r; ++dx) {
+      if (std::max(std::abs(dx), std::abs(dy)) > radius_) continue;
+      if (std::hypot(dx, dy) * cell_mm_ > radius_mm) continue;
+      float& z = lowest_[index(dx, dy)];
+      if (z != kNone) z = std::max(z, static_cast<float>(height_mm));
+    }
+}
+
+HeadUnderside HeadUnderside::widened_by_one_cell() const {
+  HeadUnderside wide = *this;
+  const int n = side();
+  // The parts that come down to the tip zone's height.
+  std::vector<char> smooth(part_names_.size(), 0);
+  for (std::size_t i = 0; i < lowest_.size(); ++i)
+    if (lowest_[i] <= tip_height_mm_ + 1e-6) smooth[part_[i]] = 1;
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      float low = lowest_[static_cast<std::size_t>(y) * n + x];
+      std::uint8_t part = part_[static_cast<std::size_t>(y) * n + x];
+      for (int ny = std::max(0, y - 1); ny <= std::min(n - 1, y + 1); ++ny)
+        for (int nx = std::max(0, x - 1); nx <= std::min(n - 1, x + 1); ++nx) {
+          const std::size_t i = static_cast<std::size_t>(ny) * n + nx;
+          if (lowest_[i] < low && !smooth[part_[i]]) {
+            low = lowest_[i];
+            part = part_[i];
+          }
+        }
+      wide.lowest_[static_cast<std::size_t>(y) * n + x] = low;
+      wide.part_[static_cast<std::size_t>(y) * n + x] = part;
+    }
+  if (tip_height_mm_ > 0.0) wide.set_tip_zone(tip_radius_mm_, tip_height_mm_);
+  return wide;
+}
+
+int HeadUnderside::reach_cells() const {
+  int reach = 0;
+  for (int dy = -radius_; dy <= radius_; ++dy)
+    for (int dx = -radius_; dx <= radius_; ++dx)
+      if (lowest_[index(dx, dy)] != kNone) reach = std::max({reach, std::abs(dx), std::abs(dy)});
+  return reach;
+}
+
+void add_cone(HeadUnderside& head, double angle_deg, double height_mm) {
+  const double slope = std::tan(angle_deg * M_PI / 180.0);
+  const double cell = head.cell_mm(), half_cell = 0.5 * cell;
+  // Beyond the radius where the cone reaches its height there is no cone.
+  const int r = std::min(head.radius_cells(), static_cast<int>(std::ceil(height_mm / slope / cell)) + 1);
+  std::vector<double> lowest;
+  lowest.reserve(static_cast<std::size_t>(2 * r + 1) * (2 * r + 1));
+  for (int dy = -r; dy <= r; ++dy)
+    for (int dx = -r; dx <= r; ++dx) {
+      // The cone's lowest point over the cell: at the cell's point nearest the tip.
+      const double nx = std::max(0.0, std::abs(dx) * cell - half_cell);
+      const double ny = std::max(0.0, std::abs(dy) * cell - half_cell);
+      const double z = std::hypot(nx, ny) * slope;
+      lowest.push_back(z <= height_mm ? z : static_cast<double>(HeadUnderside::kNone));
+    }
+  const int first = head.radius_cells() - r;
+  head.add_part("cone", first, first, 2 * r + 1, 2 * r + 1, lowest);
+}
+
+}  // namespace nps

@@ -1,0 +1,70 @@
+// Scanline rasterisation of ExPolygons onto the reachability grid, and back to polygons.
+#include "nonplanar_slicer/nonplanar/cell_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "nonplanar_slicer/geometry/polygon_ops.hpp"
+
+namespace nps {
+
+std::vector<CellRun> rasterize(const CellGrid& grid, const ExPolygons& areas) {
+  // Crossings of every edge with the rows' centre lines, bucketed by row.
+  std::vector<std::vector<double>> crossings(static_cast<std::size_t>(std::max(0, grid.rows)));
+  auto add_ring = [&](const Polygon& ring) {
+    const std::size_t n = ring.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec2 a = unscaled_point(ring[i]) - grid.origin, b = unscaled_point(ring[(i + 1) % n]) - grid.origin;
+      if (a.y() == b.y()) continue;
+      const double lo = std::min(a.y(), b.y()), hi = std::max(a.y(), b.y());
+      // Rows whose centre (y + 0.5) * cell lies in [lo, hi).
+      const int first = std::max(0, static_cast<int>(std::ceil(lo / grid.cell_mm - 0.5)));
+      const int last = std::min(grid.rows - 1, static_cast<int>(std::ceil(hi / grid.cell_mm - 0.5)) - 1);
+      for (int row = first; row <= last; ++row) {
+        const double y = (row + 0.5) * grid.cell_mm;
+        crossings[static_cast<std::size_t>(row)].push_back(a.x() + (b.x() - a.x()) * (y - a.y()) / (b.y() - a.y()));
+      }
+    }
+  };
+  for (const ExPolygon& e : areas) {
+    add_ring(e.contour);
+    for (const Polygon& hole : e.holes) add_ring(hole);
+  }
+  std::vector<CellRun> runs;
+  for (int row = 0; row < grid.rows; ++row) {
+    std::vector<double>& xs = crossings[static_cast<std::size_t>(row)];
+    std::sort(xs.begin(), xs.end());
+    for (std::size_t k = 0; k + 1 < xs.size(); k += 2) {
+      // Cells whose centre (x + 0.5) * cell lies in [xs[k], xs[k + 1]).
+      const int x0 = std::max(0, static_cast<int>(std::ceil(xs[k] / grid.cell_mm - 0.5)));
+      const int x1 = std::min(grid.columns - 1, static_cast<int>(std::ceil(xs[k + 1] / grid.cell_mm - 0.5)) - 1);
+      if (x0 <= x1) runs.push_back({row, x0, x1});
+    }
+  }
+  return runs;
+}
+
+ExPolygons cells_to_polygons(const CellGrid& grid, const std::vector<char>& marked) {
+  Polygons rectangles;
+  for (int y = 0; y < grid.rows; ++y) {
+    int x = 0;
+    while (x < grid.columns) {
+      if (!marked[grid.index(x, y)]) {
+        ++x;
+        continue;
+      }
+      const int x0 = x;
+      while (x < grid.columns && marked[grid.index(x, y)]) ++x;
+      const Vec2 lo = grid.origin + Vec2(x0, y) * grid.cell_mm, hi = grid.origin + Vec2(x, y + 1) * grid.cell_mm;
+      Polygon r;
+      r.push_back(scaled_point(lo.x(), lo.y()));
+      r.push_back(scaled_point(hi.x(), lo.y()));
+      r.push_back(scaled_point(hi.x(), hi.y()));
+      r.push_back(scaled_point(lo.x(), hi.y()));
+      rectangles.push_back(std::move(r));
+    }
+  }
+  return union_ex(rectangles);
+}
+
+}  // namespace nps

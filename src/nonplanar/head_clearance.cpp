@@ -1,0 +1,120 @@
+// The printhead's underside against a material height grid, pruned block by block.
+#include "nonplanar_slicer/nonplanar/head_clearance.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace nps {
+namespace {
+
+constexpr float kNoMaterial = -HeadUnderside::kNone;
+
+int floor_div(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+
+}  // namespace
+
+HeadBlocks::HeadBlocks(const HeadUnderside& head) : head_(head) {
+  const int r = head.radius_cells();
+  const int first = floor_div(-r, kBlock) * kBlock;
+  for (int dy0 = first; dy0 <= r; dy0 += kBlock)
+    for (int dx0 = first; dx0 <= r; dx0 += kBlock) {
+      float lowest = HeadUnderside::kNone;
+      for (int dy = dy0; dy < dy0 + kBlock; ++dy)
+        for (int dx = dx0; dx < dx0 + kBlock; ++dx) lowest = std::min(lowest, head.lowest(dx, dy));
+      if (lowest == HeadUnderside::kNone) continue;
+      blocks_.push_back({dx0, dy0, lowest});
+      lowest_ = std::min(lowest_, lowest);
+    }
+}
+
+MaterialHeights::MaterialHeights(const CellGrid& grid)
+    : grid_(grid),
+      block_columns_((grid.columns + HeadBlocks::kBlock - 1) / HeadBlocks::kBlock),
+      block_rows_((grid.rows + HeadBlocks::kBlock - 1) / HeadBlocks::kBlock),
+      heights_(grid.size(), kNoMaterial),
+      block_max_(static_cast<std::size_t>(block_columns_) * block_rows_, kNoMaterial) {}
+
+void MaterialHeights::refresh_blocks() {
+  std::fill(block_max_.begin(), block_max_.end(), kNoMaterial);
+  highest_ = kNoMaterial;
+  for (int y = 0; y < grid_.rows; ++y) {
+    float* row_max = &block_max_[static_cast<std::size_t>(y / HeadBlocks::kBlock) * block_columns_];
+    const float* h = &heights_[grid_.index(0, y)];
+    for (int x = 0; x < grid_.columns; ++x) {
+      float& m = row_max[x / HeadBlocks::kBlock];
+      m = std::max(m, h[x]);
+    }
+  }
+  for (float m : block_max_) highest_ = std::max(highest_, m);
+}
+
+float MaterialHeights::max_of_2x2(int bx, int by) const {
+  float m = kNoMaterial;
+  for (int y = std::max(0, by); y <= std::min(block_rows_ - 1, by + 1); ++y)
+    for (int x = std::max(0, bx); x <= std::min(block_columns_ - 1, bx + 1); ++x)
+      m = std::max(m, block_max_[static_cast<std::size_t>(y) * block_columns_ + x]);
+  return m;
+}
+
+void find_head_hits(const MaterialHeights& material, const HeadBlocks& head, const std::vector<int>& points,
+                    const std::vector<float>& tip_z, std::vector<int>& hit_part) {
+  constexpr int B = HeadBlocks::kBlock;
+  const CellGrid& grid = material.grid();
+  const std::vector<float>& heights = material.heights();
+  // The points by block of the grid.
+  std::map<std::pair<int, int>, std::vector<int>> by_block;
+  float lowest_tip = HeadUnderside::kNone;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (hit_part[i] >= 0) continue;
+    const int x = points[i] % grid.columns, y = points[i] / grid.columns;
+    by_block[{x / B, y / B}].push_back(static_cast<int>(i));
+    lowest_tip = std::min(lowest_tip, tip_z[i]);
+  }
+  if (by_block.empty() || material.highest() - head.lowest() <= lowest_tip) return;
+  // Head blocks that any material could reach at all.
+  std::vector<HeadBlocks::Block> reachable;
+  for (const HeadBlocks::Block& b : head.blocks())
+    if (material.highest() - b.lowest > lowest_tip) reachable.push_back(b);
+  const HeadUnderside& under = head.head();
+  for (const auto& [block, members] : by_block) {
+    float block_tip = HeadUnderside::kNone;
+    for (int i : members) block_tip = std::min(block_tip, tip_z[static_cast<std::size_t>(i)]);
+    std::vector<int> open = members;  // points of the block not hit yet
+    for (const HeadBlocks::Block& b : reachable) {
+      if (open.empty()) break;
+      // The material under this head block for any point of the grid block: 15 x 15 cells
+      // starting at a block corner, so within 2 x 2 blocks.
+      const float top = material.max_of_2x2(block.first + b.dx0 / B, block.second + b.dy0 / B);
+      if (top - b.lowest <= block_tip) continue;
+      for (std::size_t k = 0; k < open.size();) {
+        const std::size_t i = static_cast<std::size_t>(open[k]);
+        const int px = points[i] % grid.columns, py = points[i] / grid.columns;
+        const float z = tip_z[i];
+        int part = -1;
+        for (int dy = b.dy0; dy < b.dy0 + B && part < 0; ++dy) {
+          const int qy = py + dy;
+          if (qy < 0 || qy >= grid.rows) continue;
+          for (int dx = b.dx0; dx < b.dx0 + B; ++dx) {
+            const int qx = px + dx;
+            if (qx < 0 || qx >= grid.columns) continue;
+            const float u = under.lowest(dx, dy);
+            if (heights[grid.index(qx, qy)] > z + u) {
+              part = under.part(dx, dy);
+              break;
+            }
+          }
+        }
+        if (part >= 0) {
+          hit_part[i] = part;
+          open[k] = open.back();
+          open.pop_back();
+        } else {
+          ++k;
+        }
+      }
+    }
+  }
+}
+
+}  // namespace nps

@@ -1,0 +1,314 @@
+// The reachability check: a walk through the print in its real order on a height grid of the
+// printed material, testing the head at every grid point of every shell; repeated until what it
+// cuts (which then prints planar) cuts nothing more.
+#include "nonplanar_slicer/nonplanar/reachability.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <memory>
+
+#include "nonplanar_slicer/geometry/polygon_ops.hpp"
+#include "nonplanar_slicer/nonplanar/cell_grid.hpp"
+#include "nonplanar_slicer/nonplanar/head_clearance.hpp"
+#include "nonplanar_slicer/nonplanar/surface_height_field.hpp"
+
+namespace nps {
+namespace {
+
+constexpr float kNoMaterial = -HeadUnderside::kNone;
+// Material beyond the part's bounds does not exist; a margin keeps the border cells honest.
+constexpr double kGridMarginMm = 1.0;
+// How far the slices may stand out of a surface's projection by rounding (the old cone check's
+// border tolerance).
+constexpr double kBorderToleranceMm = 0.1;
+
+// One surface on the grid: its cells, its height there, and what the walk decided.
+struct SurfaceCells {
+  NonplanarSurface* surface = nullptr;
+  // Grid cells whose centre lies in the found projection, or just beside it: the planar slices
+  // and the projection are different cuts of one mesh, and a sliver of slice left outside the
+  // projection is the surface's own border, not material standing beside it.
+  std::vector<int> cells;
+  std::vector<char> tested;    // the centre lies in the projection: the head stands there
+  std::vector<float> height;   // the surface's z at each cell centre
+  std::vector<char> kept;      // the top shell (and so the stack) prints nonplanar there
+  std::vector<std::vector<char>> lower_blocked;  // per shell >= 1: that shell cannot print there
+  float tip_allowance = 0.0f;  // the surface may fall this much within a cell from its centre
+  int home = 0;
+  std::map<std::string, double> cut_by_part;  // mm2 cut, by the part of the head that hit
+  int first_cut_layer = -1;
+};
+
+struct ShellEvent {
+  int layer;
+  int surface;  // index into the SurfaceCells
+  int shell;
+};
+
+CellGrid grid_over(const TriangleMesh& mesh, double cell_mm) {
+  const BoundingBox3 b = mesh.bounds();
+  CellGrid grid;
+  grid.cell_mm = cell_mm;
+  grid.origin = b.min.head<2>() - Vec2::Constant(kGridMarginMm);
+  const Vec2 size = b.max.head<2>() + Vec2::Constant(kGridMarginMm) - grid.origin;
+  grid.columns = std::max(1, static_cast<int>(std::ceil(size.x() / cell_mm)));
+  grid.rows = std::max(1, static_cast<int>(std::ceil(size.y() / cell_mm)));
+  return grid;
+}
+
+int home_layer(const std::vector<Layer>& layers, double z_max) {
+  int home = 0;
+  for (std::size_t i = 0; i < layers.size(); ++i) {
+    if (layers[i].top_z_mm <= z_max + 1e-9) home = static_cast<int>(i);
+  }
+  return home;
+}
+
+std::string format_area(double mm2) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f mm2", mm2);
+  return text;
+}
+
+// The walk of one pass; 'changed' tells whether it cut any top shell.
+class ReachabilityWalk {
+ public:
+  ReachabilityWalk(const CellGrid& grid, const std::vector<Layer>& layers, const std::vector<ExPolygons>& slices,
+                   std::vector<SurfaceCells>& surfaces, const HeadBlocks& head, const HeadBlocks& wide_head,
+                   const ReachabilityOptions& options)
+      : grid_(grid),
+        layers_(layers),
+        surfaces_(surfaces),
+        head_(head),
+        wide_head_(wide_head),
+        options_(options),
+        all_(grid),
+        planar_(grid),
+        test_(grid),
+        owner_(grid.size(), -1),
+        owner_cell_(grid.size(), -1) {
+    for (const ExPolygons& slice : slices) rasters_.push_back(rasterize(grid, slice));
+    for (std::size_t s = 0; s < surfaces.size(); ++s) {
+      const SurfaceCells& sc = surfaces[s];
+      for (std::size_t k = 0; k < sc.cells.size(); ++k) {
+        const auto q = static_cast<std::size_t>(sc.cells[k]);
+        if (owner_[q] >= 0) continue;  // under two surfaces: the first makes room there
+        owner_[q] = static_cast<int>(s);
+        owner_cell_[q] = static_cast<int>(k);
+      }
+      for (int shell = 0; shell < options.shells; ++shell)
+        events_.push_back({std::max(0, sc.home - shell), static_cast<int>(s), shell});
+    }
+    // The print order of plan_once: by layer, the deeper shells of a layer first.
+    std::stable_sort(events_.begin(), events_.end(), [](const ShellEvent& a, const ShellEvent& b) {
+      return a.layer != b.layer ? a.layer < b.layer : a.shell > b.shell;
+    });
+  }
+
+  bool run() {
+    std::fill(all_.heights().begin(), all_.heights().end(), kNoMaterial);
+    std::fill(planar_.heights().begin(), planar_.heights().end(), kNoMaterial);
+    bool changed = false;
+    std::size_t next = 0;
+    const double thickness = options_.shells * options_.shell_height_mm;
+    for (std::size_t j = 0; j < layers_.size() && next < events_.size(); ++j) {
+      add_planar_layer(j, thickness);
+      while (next < events_.size() && events_[next].layer == static_cast<int>(j)) changed |= check_shell(events_[next++]);
+    }
+    return changed;
+  }
+
+ private:
+  // The planar paths of layer 'j': its slice, except where a kept stack has taken its place.
+  void add_planar_layer(std::size_t j, double thickness) {
+    const Layer& layer = layers_[j];
+    const auto top = static_cast<float>(layer.top_z_mm);
+    for (const CellRun& run : rasters_[j]) {
+      for (int x = run.x0; x <= run.x1; ++x) {
+        const std::size_t q = grid_.index(x, run.y);
+        const int o = owner_[q];
+        if (o >= 0) {
+          const SurfaceCells& sc = surfaces_[static_cast<std::size_t>(o)];
+          const auto k = static_cast<std::size_t>(owner_cell_[q]);
+          const double surface_z = sc.height[k];
+          if (sc.kept[k] && layer.slice_z_mm + thickness >= surface_z && layer.slice_z_mm <= surface_z + 1e-9) continue;
+        }
+        all_.heights()[q] = std::max(all_.heights()[q], top);
+        planar_.heights()[q] = std::max(planar_.heights()[q], top);
+      }
+    }
+  }
+
+  // Tests shell 'e' against what is printed before it, then adds it. True when its top shell
+  // lost cells.
+  bool check_shell(const ShellEvent& e) {
+    SurfaceCells& sc = surfaces_[static_cast<std::size_t>(e.surface)];
+    const float depth = static_cast<float>(e.shell * options_.shell_height_mm);
+    std::vector<int> points, local;
+    std::vector<float> tips;
+    for (std::size_t k = 0; k < sc.cells.size(); ++k) {
+      if (!sc.tested[k] || !sc.kept[k] || (e.shell > 0 && sc.lower_blocked[static_cast<std::size_t>(e.shell)][k]))
+        continue;
+      points.push_back(sc.cells[k]);
+      local.push_back(static_cast<int>(k));
+      tips.push_back(sc.height[k] - depth - sc.tip_allowance);
+    }
+    // Everything printed before, but the surface's own stack: its shells are judged below, as
+    // one surface against itself (the shell printed now stands highest of them everywhere).
+    test_.heights() = all_.heights();
+    for (std::size_t k = 0; k < sc.cells.size(); ++k) {
+      const auto q = static_cast<std::size_t>(sc.cells[k]);
+      if (sc.kept[k] && owner_[q] == e.surface) test_.heights()[q] = planar_.heights()[q];
+    }
+    test_.refresh_blocks();
+    std::vector<int> hits(points.size(), -1);
+    find_head_hits(test_, wide_head_, points, tips, hits);
+    if (e.shell == 0) {
+      // The surface against itself: every shell lies at the same depth under it.
+      std::fill(test_.heights().begin(), test_.heights().end(), kNoMaterial);
+      for (std::size_t k = 0; k < sc.cells.size(); ++k)
+        if (sc.kept[k]) test_.heights()[static_cast<std::size_t>(sc.cells[k])] = sc.height[k];
+      test_.refresh_blocks();
+      for (std::size_t i = 0; i < tips.size(); ++i) tips[i] += depth;
+      // Both are the same smooth surface, known at the cell centres: no widening.
+      find_head_hits(test_, head_, points, tips, hits);
+    }
+    bool changed = false;
+    const double cell_area = grid_.cell_mm * grid_.cell_mm;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      if (hits[i] < 0) continue;
+      const auto k = static_cast<std::size_t>(local[i]);
+      if (e.shell > 0) {
+        sc.lower_blocked[static_cast<std::size_t>(e.shell)][k] = 1;
+        continue;
+      }
+      sc.kept[k] = 0;
+      changed = true;
+      sc.cut_by_part[head_.head().part_names()[static_cast<std::size_t>(hits[i])]] += cell_area;
+      if (sc.first_cut_layer < 0 || e.layer < sc.first_cut_layer) sc.first_cut_layer = e.layer;
+    }
+    // The shell is printed now (where its surface is kept: a hole of a lower shell still
+    // counts, which errs on the side of more material).
+    for (std::size_t k = 0; k < sc.cells.size(); ++k) {
+      if (!sc.kept[k]) continue;
+      float& h = all_.heights()[static_cast<std::size_t>(sc.cells[k])];
+      h = std::max(h, sc.height[k] - depth);
+    }
+    return changed;
+  }
+
+  const CellGrid& grid_;
+  const std::vector<Layer>& layers_;
+  std::vector<SurfaceCells>& surfaces_;
+  const HeadBlocks& head_;       // for the surface against itself
+  const HeadBlocks& wide_head_;  // for the surface against other material, known to a cell
+  const ReachabilityOptions& options_;
+  std::vector<std::vector<CellRun>> rasters_;
+  MaterialHeights all_;     // everything printed so far
+  MaterialHeights planar_;  // the planar layers alone
+  MaterialHeights test_;    // what one shell is tested against
+  std::vector<int> owner_;       // the surface (index) whose stack takes a cell, -1: none
+  std::vector<int> owner_cell_;  // and the cell's index within that surface
+  std::vector<ShellEvent> events_;
+};
+
+SurfaceCells surface_cells(const TriangleMesh& mesh, const CellGrid& grid, NonplanarSurface& s,
+                           const std::vector<Layer>& layers, int shells) {
+  SurfaceCells sc;
+  sc.surface = &s;
+  const SurfaceHeightField field(mesh, s.facets);
+  std::vector<char> inside(grid.size(), 0);
+  for (const CellRun& run : rasterize(grid, s.projection))
+    for (int x = run.x0; x <= run.x1; ++x) inside[grid.index(x, run.y)] = 1;
+  for (const CellRun& run : rasterize(grid, offset_ex(s.projection, scaled(kBorderToleranceMm)))) {
+    for (int x = run.x0; x <= run.x1; ++x) {
+      sc.cells.push_back(static_cast<int>(grid.index(x, run.y)));
+      sc.tested.push_back(inside[grid.index(x, run.y)]);
+      sc.height.push_back(static_cast<float>(field.height_at(grid.centre(x, run.y))));
+    }
+  }
+  sc.kept.assign(sc.cells.size(), 1);
+  sc.lower_blocked.assign(static_cast<std::size_t>(std::max(1, shells)), std::vector<char>(sc.cells.size(), 0));
+  // A tip anywhere in the cell may stand this much lower than at the centre.
+  sc.tip_allowance = static_cast<float>(grid.cell_mm * std::sqrt(0.5) * std::tan(s.max_slope_deg * M_PI / 180.0));
+  sc.home = home_layer(layers, s.z_max_mm);
+  return sc;
+}
+
+// Writes what the walk decided into the surface: the kept projection, the verdict and why.
+void record_verdict(const CellGrid& grid, SurfaceCells& sc, double min_area_mm2) {
+  NonplanarSurface& s = *sc.surface;
+  std::vector<char> cut(grid.size(), 0);
+  bool any = false;
+  for (std::size_t k = 0; k < sc.cells.size(); ++k) {
+    if (sc.kept[k]) continue;
+    cut[static_cast<std::size_t>(sc.cells[k])] = 1;
+    any = true;
+  }
+  if (!any) {
+    s.kept_area_mm2 = area_mm2(s.projection);
+    return;
+  }
+  s.projection = diff_ex(s.projection, cells_to_polygons(grid, cut));
+  s.kept_area_mm2 = area_mm2(s.projection);
+  s.collision_layer = sc.first_cut_layer;
+  std::string parts;
+  for (const auto& [part, area] : sc.cut_by_part) parts += (parts.empty() ? "" : ", ") + part + " " + format_area(area);
+  char text[160];
+  if (s.kept_area_mm2 >= min_area_mm2) {
+    s.verdict = SurfaceVerdict::Clipped;
+    std::snprintf(text, sizeof text, "collision at layer %d: clipped to %.1f of %.1f mm2 (unreachable: ",
+                  s.collision_layer + 1, s.kept_area_mm2, s.area_mm2);
+  } else {
+    s.verdict = SurfaceVerdict::Rejected;
+    std::snprintf(text, sizeof text,
+                  "collision at layer %d: %.1f mm2 reachable, below nonplanar_min_area_mm2 %.1f (unreachable: ",
+                  s.collision_layer + 1, s.kept_area_mm2, min_area_mm2);
+    s.kept_area_mm2 = 0.0;
+    s.projection.clear();
+  }
+  s.reason = std::string(text) + parts + ")";
+}
+
+}  // namespace
+
+ReachabilityResult check_reachability(const TriangleMesh& mesh, const std::vector<Layer>& layers,
+                                      const std::vector<ExPolygons>& slices,
+                                      std::vector<NonplanarSurface>& surfaces, const HeadUnderside& head,
+                                      const ReachabilityOptions& options) {
+  ReachabilityResult result;
+  const CellGrid grid = grid_over(mesh, head.cell_mm());
+  std::vector<SurfaceCells> cells;
+  for (NonplanarSurface& s : surfaces) {
+    if (s.verdict == SurfaceVerdict::Rejected || s.projection.empty()) continue;
+    cells.push_back(surface_cells(mesh, grid, s, layers, options.shells));
+  }
+  if (cells.empty()) return result;
+  const HeadBlocks blocks(head);
+  const HeadUnderside wide = head.widened_by_one_cell();
+  const HeadBlocks wide_blocks(wide);
+  ReachabilityWalk walk(grid, layers, slices, cells, blocks, wide_blocks, options);
+  // Each pass only ever cuts, so the walk ends; it ends when a pass cuts nothing.
+  do {
+    ++result.passes;
+  } while (walk.run());
+  for (SurfaceCells& sc : cells) {
+    record_verdict(grid, sc, options.min_area_mm2);
+    if (sc.surface->verdict == SurfaceVerdict::Rejected) continue;
+    for (int shell = 1; shell < options.shells; ++shell) {
+      std::vector<char> blocked(grid.size(), 0);
+      bool any = false;
+      for (std::size_t k = 0; k < sc.cells.size(); ++k) {
+        if (!sc.kept[k] || !sc.lower_blocked[static_cast<std::size_t>(shell)][k]) continue;
+        blocked[static_cast<std::size_t>(sc.cells[k])] = 1;
+        any = true;
+      }
+      if (any) result.shell_holes.push_back({sc.surface->id, shell, cells_to_polygons(grid, blocked)});
+    }
+  }
+  return result;
+}
+
+}  // namespace nps
