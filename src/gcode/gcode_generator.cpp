@@ -23,7 +23,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kHeightMapCellMm = 0.25;
 constexpr double kHeightMapMarginMm = 2.0;
 // Rings of the head up to this radius are looked up cell by cell, wider ones by blocks.
-constexpr double kExactRingMm = 4.5;
+constexpr double kExactRingMm = 1.5;
 // Beads this far below the lowest travel still count, for rounding and bead height.
 constexpr double kHeightMapFloorMarginMm = 1.0;
 // How far a lifted travel stays above the highest material it crosses when that material is

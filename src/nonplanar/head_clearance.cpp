@@ -23,7 +23,9 @@ HeadBlocks::HeadBlocks(const HeadUnderside& head) : head_(head) {
       for (int dy = dy0; dy < dy0 + kBlock; ++dy)
         for (int dx = dx0; dx < dx0 + kBlock; ++dx) lowest = std::min(lowest, head.lowest(dx, dy));
       if (lowest == HeadUnderside::kNone) continue;
-      blocks_.push_back({dx0, dy0, lowest});
+      const auto nearest = [](int first) { return first > 0 ? first : (first + kBlock - 1 < 0 ? -(first + kBlock - 1) : 0); };
+      const float nearest_mm = static_cast<float>(std::hypot(nearest(dx0), nearest(dy0)) * head.cell_mm());
+      blocks_.push_back({dx0, dy0, lowest, nearest_mm});
       lowest_ = std::min(lowest_, lowest);
     }
 }
@@ -58,7 +60,8 @@ float MaterialHeights::max_of_2x2(int bx, int by) const {
 }
 
 void find_head_hits(const MaterialHeights& material, const HeadBlocks& head, const std::vector<int>& points,
-                    const std::vector<float>& tip_z, std::vector<int>& hit_part) {
+                    const std::vector<float>& tip_z, std::vector<int>& hit_part, float rise_mm, float slope,
+                    float slack_mm) {
   constexpr int B = HeadBlocks::kBlock;
   const CellGrid& grid = material.grid();
   const std::vector<float>& heights = material.heights();
@@ -74,8 +77,12 @@ void find_head_hits(const MaterialHeights& material, const HeadBlocks& head, con
   if (by_block.empty() || material.highest() - head.lowest() <= lowest_tip) return;
   // Head blocks that any material could reach at all.
   std::vector<HeadBlocks::Block> reachable;
-  for (const HeadBlocks::Block& b : head.blocks())
-    if (material.highest() - b.lowest > lowest_tip) reachable.push_back(b);
+  for (const HeadBlocks::Block& b : head.blocks()) {
+    if (material.highest() - b.lowest <= lowest_tip) continue;
+    if (b.lowest >= rise_mm) continue;
+    if (slope != HeadUnderside::kNone && b.lowest >= slope * b.nearest_mm + slack_mm) continue;
+    reachable.push_back(b);
+  }
   const HeadUnderside& under = head.head();
   for (const auto& [block, members] : by_block) {
     float block_tip = HeadUnderside::kNone;

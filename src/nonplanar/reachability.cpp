@@ -172,8 +172,12 @@ class ReachabilityWalk {
         if (sc.kept[k]) test_.heights()[static_cast<std::size_t>(sc.cells[k])] = sc.height[k];
       test_.refresh_blocks();
       for (std::size_t i = 0; i < tips.size(); ++i) tips[i] += depth;
-      // Both are the same smooth surface, known at the cell centres: no widening.
-      find_head_hits(test_, head_, points, tips, hits);
+      // Both are the same smooth surface, known at the cell centres: no widening; it rises by
+      // at most its height range and its steepest slope (from cell centre to cell centre, the
+      // tip standing up to the allowance lower).
+      const float rise = static_cast<float>(sc.surface->z_max_mm - sc.surface->z_min_mm) + sc.tip_allowance;
+      const float slope = static_cast<float>(std::tan(sc.surface->max_slope_deg * M_PI / 180.0));
+      find_head_hits(test_, head_, points, tips, hits, rise, slope, sc.tip_allowance);
     }
     bool changed = false;
     const double cell_area = grid_.cell_mm * grid_.cell_mm;

@@ -8,6 +8,8 @@
 #include <geometry_msgs/Point.h>
 #include <std_msgs/ColorRGBA.h>
 
+#include "nonplanar_slicer/geometry/polygon_ops.hpp"
+
 namespace nonplanar_slicer {
 namespace {
 
@@ -144,23 +146,28 @@ visualization_msgs::MarkerArray ToToolpathMarkers(const nps::SliceResult& result
     }
   }
 
-  // Candidate surfaces: the projection's edges at the surface's top.
+  // Candidate surfaces: the outlines at the surface's top, the part printed nonplanar (green)
+  // apart from what the head cannot reach (orange: clipped away) or a rejected surface (red).
   for (const nps::NonplanarSurface& surface : result.surfaces) {
-    visualization_msgs::Marker m = LineList(frame_id, stamp, "surfaces", surface.id, 0.0003);
-    switch (surface.verdict) {
-      case nps::SurfaceVerdict::Accepted: m.color = Rgba(0.0f, 1.0f, 0.0f); break;
-      case nps::SurfaceVerdict::Clipped: m.color = Rgba(1.0f, 1.0f, 0.0f); break;
-      case nps::SurfaceVerdict::Rejected: m.color = Rgba(1.0f, 0.0f, 0.0f); break;
-    }
     const double z_m = surface.z_max_mm * kMmToM;
-    const nps::ExPolygons& outline =
-        surface.projection.empty() ? surface.found_projection : surface.projection;
-    for (const nps::ExPolygon& ex : outline) {
-      AddRing(ex.contour, z_m, m);
-      for (const nps::Polygon& hole : ex.holes) AddRing(hole, z_m, m);
+    auto add_outline = [&](const nps::ExPolygons& outline, int id, const std_msgs::ColorRGBA& color) {
+      visualization_msgs::Marker m = LineList(frame_id, stamp, "surfaces", id, 0.0003);
+      m.color = color;
+      for (const nps::ExPolygon& ex : outline) {
+        AddRing(ex.contour, z_m, m);
+        for (const nps::Polygon& hole : ex.holes) AddRing(hole, z_m, m);
+      }
+      extrusion_points += m.points.size();
+      if (!m.points.empty()) array.markers.push_back(std::move(m));
+    };
+    if (surface.verdict == nps::SurfaceVerdict::Rejected) {
+      add_outline(surface.found_projection, 2 * surface.id, Rgba(1.0f, 0.0f, 0.0f));
+      continue;
     }
-    extrusion_points += m.points.size();
-    if (!m.points.empty()) array.markers.push_back(std::move(m));
+    add_outline(surface.projection, 2 * surface.id, Rgba(0.0f, 1.0f, 0.0f));
+    if (surface.verdict == nps::SurfaceVerdict::Clipped)
+      add_outline(nps::diff_ex(surface.found_projection, surface.projection), 2 * surface.id + 1,
+                  Rgba(1.0f, 0.5f, 0.0f));
   }
 
   // What the URDF head hit: the material touched (red) and the nozzle tip then (orange).

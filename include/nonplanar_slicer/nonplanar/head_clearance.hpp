@@ -17,8 +17,9 @@ class HeadBlocks {
   explicit HeadBlocks(const HeadUnderside& head);
 
   struct Block {
-    int dx0, dy0;  // first offset of the block (multiples of kBlock)
-    float lowest;  // of the head over the block
+    int dx0, dy0;       // first offset of the block (multiples of kBlock)
+    float lowest;       // of the head over the block
+    float nearest_mm;   // distance of the block's nearest offset from the tip
   };
   const std::vector<Block>& blocks() const { return blocks_; }
   const HeadUnderside& head() const { return head_; }
@@ -55,8 +56,11 @@ class MaterialHeights {
 // part of the head (HeadUnderside::part_names index) that meets 'material' there, unless
 // 'hit_part[i]' is already >= 0 (known blocked). Material meets the head at offset d when its
 // top is higher than the tip plus the head's underside at d (columns of material count as
-// solid from below).
+// solid from below). When the material is known to rise over the tips by at most 'rise_mm',
+// and by at most 'slack_mm' plus 'slope' per mm of distance (a surface against itself), head
+// blocks above that are passed over.
 void find_head_hits(const MaterialHeights& material, const HeadBlocks& head, const std::vector<int>& points,
-                    const std::vector<float>& tip_z, std::vector<int>& hit_part);
+                    const std::vector<float>& tip_z, std::vector<int>& hit_part,
+                    float rise_mm = HeadUnderside::kNone, float slope = HeadUnderside::kNone, float slack_mm = 0.0f);
 
 }  // namespace nps
