@@ -113,6 +113,20 @@ add_executable(nps_make_models tools/nps_make_models.cpp)
 target_link_libraries(nps_make_models PRIVATE nps_test_support)
 set_target_properties(nps_make_models PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 
+# The independent checker (test/checker, namespace nps::check): G-code replay against the head's
+# cone, top error, kept and brute-force reachable nonplanar area. It shares no code with
+# nonplanar/, collision/ or gcode/, so it cannot agree with them on a mistake.
+file(GLOB CHECK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/checker/*.cpp)
+add_library(nps_check STATIC ${CHECK_SOURCES})
+target_include_directories(nps_check PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/test)
+target_compile_options(nps_check PRIVATE -Wall -Wextra)
+target_link_libraries(nps_check PUBLIC nps_geometry nps_config TBB::tbb)
+# nps_check judge MODEL GCODE ... and nps_check parts OUT_DIR (the generated parts as STL).
+add_executable(nps_check_tool test/checker/tool/nps_check.cpp)
+set_target_properties(nps_check_tool PROPERTIES OUTPUT_NAME nps_check
+  RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+target_link_libraries(nps_check_tool PRIVATE nps_check nps_test_support nps_core)
+
 # A virtual Marlin printer on a pseudo-terminal, for the driver's tests, benchmark and demo. It
 # shares no code with the driver, so the two cannot agree on a mistake.
 file(GLOB VIRTUAL_PRINTER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/virtual_printer/*.cpp)

@@ -58,8 +58,8 @@ void add_hexahedron(SoupBuilder& builder, const std::array<Vec3, 4>& b, const st
   }
 }
 
-// A block whose top is z = height(x, y) over [0, size_x] x [0, size_y] and whose bottom is z = 0,
-// with 'grid' cells per side on the top, bottom and walls so all edges are shared.
+}  // namespace
+
 TriangleMesh make_heightfield_block(double size_x, double size_y, int grid,
                                     const std::function<double(double, double)>& height,
                                     const std::string& model) {
@@ -89,6 +89,8 @@ TriangleMesh make_heightfield_block(double size_x, double size_y, int grid,
   }
   return builder.build(model);
 }
+
+namespace {
 
 // The latitude count that brings the quarter sphere's facet count (4 n^2 + 2 n with twice as
 // many longitudes as latitudes, so cells are square at the equator) nearest to 'target'.
@@ -281,6 +283,12 @@ TriangleMesh make_dome_under_roof(double sphere_radius, double size, double base
   append_moved(soup, make_box(Vec3(overhang + gap + post_side, post_side, roof_thickness)),
                Vec3(size - overhang, half - 0.5 * post_side, roof_bottom));
   return build_shells(soup, "dome under roof");
+}
+
+TriangleMesh make_shells(const std::vector<std::pair<TriangleMesh, Vec3>>& shells, const std::string& model) {
+  FacetSoup soup;
+  for (const auto& [mesh, offset] : shells) append_moved(soup, mesh, offset);
+  return build_shells(soup, model);
 }
 
 double quarter_sphere_section_area(double radius, double z) {

@@ -1,6 +1,11 @@
 // Meshes the tests build themselves: the thesis models, cubes, cylinders, ramps.
 #pragma once
 
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "nonplanar_slicer/geometry/triangle_mesh.hpp"
 
 namespace nps::models {
@@ -46,6 +51,16 @@ TriangleMesh make_slope_beside_post(double slope_deg, double size, double base_h
 // overlap inside), so the slicer unions them.
 TriangleMesh make_dome_under_roof(double sphere_radius, double size, double base_height, int grid, double gap,
                                   double overhang, double clearance, double roof_thickness);
+
+// A block whose top is z = height(x, y) over [0, size_x] x [0, size_y] and whose bottom is z = 0,
+// with 'grid' cells per side on the top, bottom and walls so all edges are shared; 'model' names
+// it in errors. 'height' must stay > 0.
+TriangleMesh make_heightfield_block(double size_x, double size_y, int grid,
+                                    const std::function<double(double, double)>& height, const std::string& model);
+
+// Several closed shells, each moved by its offset, as one mesh (overlapping shells are allowed:
+// the slicer unions them); throws when one is not closed and outward.
+TriangleMesh make_shells(const std::vector<std::pair<TriangleMesh, Vec3>>& shells, const std::string& model);
 
 // The facets of 'mesh' as a file would hold them (with its normals), for tests that damage a
 // model before building it again.

@@ -1,0 +1,28 @@
+// Reads the checker's options out of a PrintConfig, so tests and the CLI judge what the slicer was asked to do.
+#include "checker/check_options.hpp"
+
+#include <cmath>
+
+namespace nps::check {
+
+int LayerPlan::highest_layer_at_or_below(double z) const {
+  if (z + 1e-9 < first_layer_height_mm) return -1;
+  return static_cast<int>(std::floor((z - first_layer_height_mm) / layer_height_mm + 1e-9));
+}
+
+CheckOptions options_from(const PrintConfig& config) {
+  CheckOptions o;
+  o.cone.angle_deg = config.printhead_cone_angle_deg;
+  o.cone.height_mm = config.printhead_cone_height_mm;
+  o.cone.tip_clearance_mm = config.collision_tip_clearance_mm;
+  o.cone.tip_radius_mm = 2.0 * config.nozzle_diameter_mm;
+  o.layers.first_layer_height_mm = config.first_layer_height_mm;
+  o.layers.layer_height_mm = config.layer_height_mm;
+  o.surfaces.max_angle_deg = config.nonplanar_max_angle_deg;
+  o.surfaces.max_height_mm = config.nonplanar_max_height_mm;
+  o.surfaces.min_area_mm2 = config.nonplanar_min_area_mm2;
+  o.default_width_mm = config.extrusion_width_mm;
+  return o;
+}
+
+}  // namespace nps::check

@@ -1,0 +1,104 @@
+// G-code replay: beads go onto a height field as they are extruded, the cone is tested before each move deposits.
+#include "checker/gcode_replay.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace nps::check {
+namespace {
+
+std::string point_text(const Vec3& p) {
+  std::ostringstream out;
+  out.precision(4);
+  out << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
+  return out.str();
+}
+
+void deposit(Replay& r, const Move& m) {
+  const GridFrame& f = r.printed.frame();
+  const double radius = 0.5 * m.width_mm;
+  const Vec2 a = m.from.head<2>(), b = m.to.head<2>(), d = b - a;
+  const double len2 = d.squaredNorm();
+  int ix0, iy0, ix1, iy1;
+  f.cell_range(a.cwiseMin(b) - Vec2::Constant(radius), a.cwiseMax(b) + Vec2::Constant(radius), ix0, iy0, ix1, iy1);
+  for (int iy = iy0; iy <= iy1; ++iy)
+    for (int ix = ix0; ix <= ix1; ++ix) {
+      const Vec2 c = f.centre(ix, iy);
+      const double t = len2 > 0.0 ? std::clamp((c - a).dot(d) / len2, 0.0, 1.0) : 0.0;
+      if ((a + t * d - c).squaredNorm() > radius * radius) continue;
+      const std::size_t cell = f.index(ix, iy);
+      if (r.printed.raise(ix, iy, m.from.z() + t * (m.to.z() - m.from.z()))) {
+        r.top_line[cell] = m.line;
+        r.top_surface[cell] = m.surface;
+      }
+      if (m.surface >= 0 && m.depth_mm <= 1e-9) r.visible_surface[cell] = m.surface;
+    }
+}
+
+}  // namespace
+
+std::string Collision::describe() const {
+  std::ostringstream out;
+  out.precision(4);
+  out << (travel ? "travel" : "extrusion") << " of line " << line;
+  if (!role.empty()) out << " (" << role << ")";
+  if (move_surface >= 0) out << " on surface " << move_surface << " depth " << move_depth_mm;
+  out << ": tip " << point_text(tip) << ", material " << point_text(contact) << " of line " << contact_line;
+  if (contact_surface >= 0) out << " (surface " << contact_surface << ")";
+  out << " is " << penetration_mm << " mm into the cone (" << horizontal_mm << " mm horizontally)";
+  return out.str();
+}
+
+GridFrame frame_for(const MoveList& moves, const Vec2& also_lo, const Vec2& also_hi, double cell_mm) {
+  Vec2 lo = also_lo, hi = also_hi;
+  double widest = 0.0;
+  for (const Move& m : moves.moves) {
+    if (!m.extrusion) continue;
+    lo = lo.cwiseMin(m.from.head<2>()).cwiseMin(m.to.head<2>());
+    hi = hi.cwiseMax(m.from.head<2>()).cwiseMax(m.to.head<2>());
+    widest = std::max(widest, m.width_mm);
+  }
+  return GridFrame::covering(lo, hi, widest + 2.0 * cell_mm, cell_mm);
+}
+
+Replay replay_moves(const MoveList& moves, const CheckOptions& o, const GridFrame& frame) {
+  Replay r(frame);
+  r.top_line.assign(frame.cell_count(), 0);
+  r.top_surface.assign(frame.cell_count(), -1);
+  r.visible_surface.assign(frame.cell_count(), -1);
+  const double tan_angle = std::tan(o.cone.angle_deg * M_PI / 180.0);
+  bool first = true;
+  for (const Move& m : moves.moves) {
+    (m.extrusion ? r.extrusions : r.travels) += 1;
+    const double reach = std::max((m.to - m.from).head<2>().norm(), std::abs(m.to.z() - m.from.z()));
+    const int steps = std::max(1, static_cast<int>(std::ceil(reach / o.sample_step_mm)));
+    Collision worst;
+    for (int k = first ? 0 : 1; k <= steps; ++k) {
+      const Vec3 tip = m.from + (m.to - m.from) * (static_cast<double>(k) / steps);
+      ++r.samples;
+      const ConeContact c = r.printed.deepest_in_cone(tip, o.cone, std::max(o.min_penetration_mm, worst.penetration_mm));
+      if (!c.hit) continue;
+      worst.penetration_mm = c.penetration_mm;
+      worst.tip = tip;
+      worst.contact = c.point;
+      worst.contact_line = r.top_line[c.cell];
+      worst.contact_surface = r.top_surface[c.cell];
+      const double dz = std::min(c.point.z() - tip.z(), o.cone.height_mm);
+      worst.horizontal_mm = dz / tan_angle - (c.point - tip).head<2>().norm();
+    }
+    first = false;
+    if (worst.penetration_mm > 0.0) {
+      worst.line = m.line;
+      worst.travel = !m.extrusion;
+      worst.move_surface = m.surface;
+      worst.move_depth_mm = m.depth_mm;
+      if (m.role >= 0) worst.role = moves.roles[static_cast<std::size_t>(m.role)];
+      r.collisions.push_back(worst);
+    }
+    if (m.extrusion) deposit(r, m);
+  }
+  return r;
+}
+
+}  // namespace nps::check

@@ -1,0 +1,96 @@
+// The independent checker from the shell: judge a sliced part's G-code, or write the generated parts as STL.
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "checker/part_judgement.hpp"
+#include "nonplanar_slicer/io/mesh_reader.hpp"
+#include "nonplanar_slicer/pipeline/slicer.hpp"
+#include "support/generated_parts.hpp"
+
+namespace {
+
+const char* kUsage =
+    "usage: nps_check judge MODEL GCODE [--profile NAME|FILE] [--set key=value ...] [--no-reach] [--collisions N]\n"
+    "         replays GCODE (sliced from MODEL with that profile and those options) and prints one line\n"
+    "         'collisions=.. reachable_mm2=.. kept_mm2=.. ratio=.. top_error_mean_mm=.. top_error_max_mm=..'\n"
+    "         then the collisions (up to N, default 5) and the candidate surfaces\n"
+    "       nps_check parts OUT_DIR [COUNT]\n"
+    "         writes generated parts seed 1..COUNT (default 50) and the hand-made cases as binary STL\n";
+
+std::string file_name(const std::string& name) {
+  std::string out;
+  for (char c : name) out += (std::isalnum(static_cast<unsigned char>(c)) ? c : '_');
+  return out;
+}
+
+int write_parts(const std::string& folder, int count) {
+  std::filesystem::create_directories(folder);
+  std::vector<nps::models::GeneratedPart> parts = nps::models::make_hand_made_cases();
+  for (auto& p : nps::models::make_generated_parts(count)) parts.push_back(std::move(p));
+  for (const auto& p : parts) {
+    const std::string path = (std::filesystem::path(folder) / (file_name(p.name) + ".stl")).string();
+    nps::write_stl(p.mesh, path);
+    std::printf("%s: %zu facets: %s\n", path.c_str(), p.mesh.facet_count(), p.description.c_str());
+  }
+  return 0;
+}
+
+int judge(const std::vector<std::string>& args) {
+  if (args.size() < 2) throw std::invalid_argument("judge needs MODEL and GCODE");
+  std::string profile = "generic_marlin";
+  std::vector<std::pair<std::string, std::string>> sets;
+  bool reach = true;
+  std::size_t shown = 5;
+  for (std::size_t i = 2; i < args.size(); ++i) {
+    const auto value = [&]() {
+      if (i + 1 >= args.size()) throw std::invalid_argument(args[i] + " needs a value");
+      return args[++i];
+    };
+    if (args[i] == "--profile") profile = value();
+    else if (args[i] == "--set") {
+      const std::string kv = value();
+      const std::size_t eq = kv.find('=');
+      if (eq == std::string::npos) throw std::invalid_argument("--set takes key=value, got '" + kv + "'");
+      sets.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+    } else if (args[i] == "--no-reach") reach = false;
+    else if (args[i] == "--collisions") shown = std::stoul(value());
+    else throw std::invalid_argument("unknown argument '" + args[i] + "'");
+  }
+  nps::PrintConfig config = nps::load_profile(nps::resolve_profile_path(profile, nps::default_package_dir() + "/config/printers"));
+  for (const auto& [k, v] : sets) nps::set_option(config, k, v);
+  nps::MeshReport report;
+  nps::TriangleMesh mesh = nps::load_mesh(args[0], &report);
+  nps::place_part(mesh, config);
+  std::ifstream in(args[1], std::ios::binary);
+  if (!in) throw std::invalid_argument("cannot read G-code file '" + args[1] + "'");
+  std::stringstream text;
+  text << in.rdbuf();
+  const nps::check::Judgement j = nps::check::judge(mesh, text.str(), nps::check::options_from(config), reach);
+  std::printf("collisions=%zu reachable_mm2=%.1f kept_mm2=%.1f ratio=%.3f top_error_mean_mm=%.4f top_error_max_mm=%.3f upward_top_error_mean_mm=%.4f\n",
+              j.collisions.size(), j.reachable_mm2, j.kept_on_candidates_mm2,
+              j.reachable_mm2 > 0 ? j.kept_on_candidates_mm2 / j.reachable_mm2 : 0.0, j.kept_top.mean_mm, j.kept_top.max_mm,
+              j.upward_top.mean_mm);
+  std::cout << j.summary(shown);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  try {
+    if (args.size() >= 2 && args[0] == "parts") return write_parts(args[1], args.size() > 2 ? std::stoi(args[2]) : 50);
+    if (!args.empty() && args[0] == "judge") return judge(std::vector<std::string>(args.begin() + 1, args.end()));
+    std::fputs(kUsage, stderr);
+    return 2;
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "nps_check: %s\n", error.what());
+    return 1;
+  }
+}
