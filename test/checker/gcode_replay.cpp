@@ -15,24 +15,28 @@ std::string point_text(const Vec3& p) {
   return out.str();
 }
 
-void deposit(Replay& r, const Move& m) {
+void deposit(Replay& r, const Move& m, double kept_margin_mm) {
   const GridFrame& f = r.printed.frame();
-  const double radius = 0.5 * m.width_mm;
+  const bool top_shell = m.surface >= 0 && m.depth_mm <= 1e-9;
+  const double radius = 0.5 * m.width_mm, reach = radius + (top_shell ? kept_margin_mm : 0.0);
   const Vec2 a = m.from.head<2>(), b = m.to.head<2>(), d = b - a;
   const double len2 = d.squaredNorm();
   int ix0, iy0, ix1, iy1;
-  f.cell_range(a.cwiseMin(b) - Vec2::Constant(radius), a.cwiseMax(b) + Vec2::Constant(radius), ix0, iy0, ix1, iy1);
+  f.cell_range(a.cwiseMin(b) - Vec2::Constant(reach), a.cwiseMax(b) + Vec2::Constant(reach), ix0, iy0, ix1, iy1);
   for (int iy = iy0; iy <= iy1; ++iy)
     for (int ix = ix0; ix <= ix1; ++ix) {
       const Vec2 c = f.centre(ix, iy);
       const double t = len2 > 0.0 ? std::clamp((c - a).dot(d) / len2, 0.0, 1.0) : 0.0;
-      if ((a + t * d - c).squaredNorm() > radius * radius) continue;
+      const double distance2 = (a + t * d - c).squaredNorm();
+      if (distance2 > reach * reach) continue;
       const std::size_t cell = f.index(ix, iy);
+      if (top_shell) r.kept_surface[cell] = m.surface;
+      if (distance2 > radius * radius) continue;
       if (r.printed.raise(ix, iy, m.from.z() + t * (m.to.z() - m.from.z()))) {
         r.top_line[cell] = m.line;
         r.top_surface[cell] = m.surface;
       }
-      if (m.surface >= 0 && m.depth_mm <= 1e-9) r.visible_surface[cell] = m.surface;
+      if (top_shell) r.visible_surface[cell] = m.surface;
     }
 }
 
@@ -67,6 +71,7 @@ Replay replay_moves(const MoveList& moves, const CheckOptions& o, const GridFram
   r.top_line.assign(frame.cell_count(), 0);
   r.top_surface.assign(frame.cell_count(), -1);
   r.visible_surface.assign(frame.cell_count(), -1);
+  r.kept_surface.assign(frame.cell_count(), -1);
   const double tan_angle = std::tan(o.cone.angle_deg * M_PI / 180.0);
   bool first = true;
   for (const Move& m : moves.moves) {
@@ -96,7 +101,7 @@ Replay replay_moves(const MoveList& moves, const CheckOptions& o, const GridFram
       if (m.role >= 0) worst.role = moves.roles[static_cast<std::size_t>(m.role)];
       r.collisions.push_back(worst);
     }
-    if (m.extrusion) deposit(r, m);
+    if (m.extrusion) deposit(r, m, o.kept_margin_mm);
   }
   return r;
 }

@@ -34,6 +34,9 @@ struct Replay {
   std::vector<int> top_line;          // per cell: line of the bead that set its top (0: none)
   std::vector<int> top_surface;       // per cell: that bead's surface (-1 planar or none)
   std::vector<int> visible_surface;   // per cell: surface of the last depth-0 bead over it (-1 none)
+  // The same within CheckOptions::kept_margin_mm more: the area printed as a top shell, with the
+  // slivers between beads that meet at a slant closed.
+  std::vector<int> kept_surface;
   std::vector<Collision> collisions;  // in G-code order
   std::size_t extrusions = 0, travels = 0, samples = 0;
 };

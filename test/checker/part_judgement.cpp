@@ -1,6 +1,8 @@
 // Top error, kept area and brute-force reachability, measured on the replay's height field and the mesh's columns.
 #include "checker/part_judgement.hpp"
 
+#include "checker/mesh_top_probe.hpp"
+
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -79,12 +81,33 @@ Judgement judge(const TriangleMesh& mesh, const std::string& gcode, const CheckO
   j.replay_s = seconds_since(start);
 
   const auto reach_start = std::chrono::steady_clock::now();
+  const MeshTopProbe probe(mesh);
+  double path_sum = 0.0;
+  for (const Move& m : moves.moves) {
+    if (!m.extrusion || m.surface < 0 || m.depth_mm > 1e-9) continue;
+    const int steps = std::max(1, static_cast<int>(std::ceil((m.to - m.from).head<2>().norm() / o.sample_step_mm)));
+    for (int k = 0; k <= steps; ++k) {
+      const Vec3 p = m.from + (m.to - m.from) * (static_cast<double>(k) / steps);
+      const double model = probe.top(p.head<2>());
+      if (!std::isnan(model)) add_error(j.path_top, std::abs(p.z() - model), path_sum);
+    }
+  }
+  j.path_top.mean_mm = j.path_top.cells ? path_sum / static_cast<double>(j.path_top.cells) : 0.0;
   const MeshColumns columns(mesh, frame);
+  j.frame = frame;
+  j.cell_marks.assign(frame.cell_count(), 0);
+  for (std::size_t c = 0; c < frame.cell_count(); ++c)
+    j.cell_marks[c] = static_cast<std::uint8_t>((std::isnan(columns.top(c)) ? 0 : kModel) | (replay.kept_surface[c] >= 0 ? kKept : 0));
+  for (const Collision& c : j.collisions) {
+    const Vec2 at = (c.tip.head<2>() - frame.origin) / frame.cell_mm;
+    if (at.x() >= 0 && at.y() >= 0 && at.x() < frame.nx && at.y() < frame.ny)
+      j.cell_marks[frame.index(static_cast<int>(at.x()), static_cast<int>(at.y()))] |= kCollisionTip;
+  }
   const double min_nz = std::cos(o.surfaces.max_angle_deg * M_PI / 180.0);
   double kept_sum = 0.0, upward_sum = 0.0;
   std::map<int, std::size_t> by_gcode;
   for (std::size_t c = 0; c < frame.cell_count(); ++c) {
-    if (replay.visible_surface[c] >= 0) ++by_gcode[replay.visible_surface[c]];
+    if (replay.kept_surface[c] >= 0) ++by_gcode[replay.kept_surface[c]];
     const double model = columns.top(c);
     if (std::isnan(model) || replay.printed.is_empty(c)) continue;
     const double error = std::abs(static_cast<double>(replay.printed.at(c)) - model);
@@ -104,14 +127,18 @@ Judgement judge(const TriangleMesh& mesh, const std::string& gcode, const CheckO
     if (!s.candidate) continue;
     SurfaceResult r;
     r.home_layer = o.layers.highest_layer_at_or_below(s.z_max);
-    const auto points = surface_points(mesh, s, frame, stride);
+    // Points inside other material (a post or wall standing in the surface) are no top at all.
+    auto points = surface_points(mesh, s, frame, stride);
+    points.erase(std::remove_if(points.begin(), points.end(), [&](const auto& p) { return columns.inside(p.first, p.second + 0.01); }),
+                 points.end());
     r.points_mm2 = static_cast<double>(points.size()) * point_area;
     std::vector<bool> clear;
     if (with_reachability) clear = reachable_points(columns, points, r.home_layer, o);
     std::map<int, std::size_t> over;
     std::size_t kept = 0, reachable = 0, kept_unreachable = 0;
     for (std::size_t i = 0; i < points.size(); ++i) {
-      const int id = replay.visible_surface[points[i].first];
+      j.cell_marks[points[i].first] |= static_cast<std::uint8_t>(kCandidate | (with_reachability && clear[i] ? kReachable : 0));
+      const int id = replay.kept_surface[points[i].first];
       const bool is_clear = with_reachability && clear[i];
       reachable += is_clear;
       if (id < 0) continue;
@@ -136,7 +163,8 @@ std::string Judgement::summary(std::size_t max_collisions) const {
   std::ostringstream out;
   out.precision(4);
   out << collisions.size() << " collisions in " << samples << " samples; kept " << kept_on_candidates_mm2 << " of reachable "
-      << reachable_mm2 << " mm2 on " << surfaces.size() << " candidates; top error on kept area mean " << kept_top.mean_mm
+      << reachable_mm2 << " mm2 on " << surfaces.size() << " candidates; top shell paths off the model top by mean "
+      << path_top.mean_mm << " max " << path_top.max_mm << " mm (" << path_top.cells << " samples); height field on kept area mean " << kept_top.mean_mm
       << " max " << kept_top.max_mm << " mm (" << kept_top.cells << " cells), on upward area mean " << upward_top.mean_mm
       << " max " << upward_top.max_mm << " mm; replay " << replay_s << " s, reachability " << reachability_s << " s\n";
   for (std::size_t i = 0; i < std::min(max_collisions, collisions.size()); ++i) out << "  collision: " << collisions[i].describe() << "\n";

@@ -1,6 +1,7 @@
 // Judges one sliced part: collisions in the replay, top error, kept and brute-force reachable nonplanar area per candidate surface.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -28,16 +29,33 @@ struct SurfaceResult {
   std::vector<std::pair<int, double>> gcode_surfaces;  // G-code surface ids over it, with the area each covers
 };
 
+enum CellMark : std::uint8_t {
+  kModel = 1,          // the model has a top here
+  kCandidate = 2,      // a candidate surface's grid point
+  kReachable = 4,      // ... that the brute force finds reachable
+  kKept = 8,           // under a depth-0 bead
+  kCollisionTip = 16,  // the tip of a collision's deepest sample
+};
+
 struct Judgement {
   std::vector<Collision> collisions;
   std::size_t samples = 0;
-  TopError kept_top;     // on the cells under depth-0 beads
+  // The nozzle Z of every depth-0 extrusion, each sample_step_mm, against the model's exact top
+  // under the nozzle: how well the top shell follows the surface.
+  TopError path_top;
+  // The replay's height field against the model's top on the cells under depth-0 beads. A bead
+  // is flat at its nozzle Z across its width, so on a slope this holds width/4 * tan(slope)
+  // even for a perfect path (0.02 mm at 10 degrees, 0.04 mm at 20).
+  TopError kept_top;
   TopError upward_top;   // on every printed cell whose model top is an upward facet within the nonplanar angle
   double kept_mm2 = 0.0;  // area under depth-0 beads (anywhere)
   std::vector<std::pair<int, double>> kept_by_gcode_surface;
   std::vector<SurfaceResult> surfaces;  // the candidates, largest first
   double reachable_mm2 = 0.0, kept_on_candidates_mm2 = 0.0;  // sums over the candidates
   double replay_s = 0.0, reachability_s = 0.0;
+  // Per cell of 'frame', what lies there (CellMark bits), for pictures and debugging.
+  GridFrame frame;
+  std::vector<std::uint8_t> cell_marks;
 
   // One line with the headline numbers, then one per collision (up to 'max_collisions') and surface.
   std::string summary(std::size_t max_collisions = 5) const;

@@ -41,12 +41,34 @@ int write_parts(const std::string& folder, int count) {
   return 0;
 }
 
+// A PPM from above (+y up): grey model, blue unreachable and yellow reachable candidate points
+// left planar, green kept, magenta kept but unreachable, red collision tips.
+void write_picture(const nps::check::Judgement& j, const std::string& path) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw std::invalid_argument("cannot write picture '" + path + "'");
+  out << "P6\n" << j.frame.nx << " " << j.frame.ny << "\n255\n";
+  for (int iy = j.frame.ny - 1; iy >= 0; --iy)
+    for (int ix = 0; ix < j.frame.nx; ++ix) {
+      const std::uint8_t m = j.cell_marks[j.frame.index(ix, iy)];
+      unsigned char rgb[3] = {255, 255, 255};
+      const auto set = [&](int r, int g, int b) { rgb[0] = static_cast<unsigned char>(r); rgb[1] = static_cast<unsigned char>(g); rgb[2] = static_cast<unsigned char>(b); };
+      using namespace nps::check;
+      if (m & kModel) set(190, 190, 190);
+      if (m & kCandidate) (m & kReachable) ? set(240, 220, 60) : set(60, 90, 230);
+      if (m & kKept) ((m & kCandidate) && !(m & kReachable)) ? set(220, 0, 220) : set(40, 170, 60);
+      if (m & kKept && !(m & kCandidate)) set(120, 210, 140);
+      if (m & kCollisionTip) set(255, 0, 0);
+      out.write(reinterpret_cast<const char*>(rgb), 3);
+    }
+}
+
 int judge(const std::vector<std::string>& args) {
   if (args.size() < 2) throw std::invalid_argument("judge needs MODEL and GCODE");
   std::string profile = "generic_marlin";
   std::vector<std::pair<std::string, std::string>> sets;
   bool reach = true;
   std::size_t shown = 5;
+  std::string image;
   for (std::size_t i = 2; i < args.size(); ++i) {
     const auto value = [&]() {
       if (i + 1 >= args.size()) throw std::invalid_argument(args[i] + " needs a value");
@@ -60,6 +82,7 @@ int judge(const std::vector<std::string>& args) {
       sets.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
     } else if (args[i] == "--no-reach") reach = false;
     else if (args[i] == "--collisions") shown = std::stoul(value());
+    else if (args[i] == "--image") image = value();
     else throw std::invalid_argument("unknown argument '" + args[i] + "'");
   }
   nps::PrintConfig config = nps::load_profile(nps::resolve_profile_path(profile, nps::default_package_dir() + "/config/printers"));
@@ -72,11 +95,12 @@ int judge(const std::vector<std::string>& args) {
   std::stringstream text;
   text << in.rdbuf();
   const nps::check::Judgement j = nps::check::judge(mesh, text.str(), nps::check::options_from(config), reach);
-  std::printf("collisions=%zu reachable_mm2=%.1f kept_mm2=%.1f ratio=%.3f top_error_mean_mm=%.4f top_error_max_mm=%.3f upward_top_error_mean_mm=%.4f\n",
+  std::printf("collisions=%zu reachable_mm2=%.1f kept_mm2=%.1f ratio=%.3f path_error_mean_mm=%.4f path_error_max_mm=%.3f top_error_mean_mm=%.4f top_error_max_mm=%.3f upward_top_error_mean_mm=%.4f\n",
               j.collisions.size(), j.reachable_mm2, j.kept_on_candidates_mm2,
-              j.reachable_mm2 > 0 ? j.kept_on_candidates_mm2 / j.reachable_mm2 : 0.0, j.kept_top.mean_mm, j.kept_top.max_mm,
+              j.reachable_mm2 > 0 ? j.kept_on_candidates_mm2 / j.reachable_mm2 : 0.0, j.path_top.mean_mm, j.path_top.max_mm, j.kept_top.mean_mm, j.kept_top.max_mm,
               j.upward_top.mean_mm);
   std::cout << j.summary(shown);
+  if (!image.empty()) write_picture(j, image);
   return 0;
 }
 
