@@ -163,6 +163,29 @@ if(CATKIN_ENABLE_TESTING OR NOT DEFINED CATKIN_ENABLE_TESTING)
   endforeach()
 endif()
 
+# The checker's own tests and the replay of the thesis models (test/reachability/*_test.cpp but the
+# property tests) run in ctest. test_reachability holds the property tests on the generated parts,
+# which judge the slicer's clearance against the brute force (issue 11); they are built always and
+# join ctest (label 'reachability') with -DNPS_REACHABILITY_CTEST=ON.
+option(NPS_REACHABILITY_CTEST "Run the reachability property tests (test_reachability) in ctest" OFF)
+if(CATKIN_ENABLE_TESTING OR NOT DEFINED CATKIN_ENABLE_TESTING)
+  add_library(nps_sliced_part STATIC ${CMAKE_CURRENT_SOURCE_DIR}/test/reachability/sliced_part.cpp)
+  target_include_directories(nps_sliced_part PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/test)
+  target_link_libraries(nps_sliced_part PUBLIC nps_check nps_core nps_test_support)
+  add_executable(test_checker ${CMAKE_CURRENT_SOURCE_DIR}/test/reachability/checker_can_fail_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/test/reachability/thesis_models_replay_test.cpp)
+  target_link_libraries(test_checker PRIVATE nps_sliced_part GTest::gtest_main)
+  list(APPEND NPS_TEST_TARGETS test_checker)
+  gtest_discover_tests(test_checker WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+  add_executable(test_reachability ${CMAKE_CURRENT_SOURCE_DIR}/test/reachability/reachability_property_test.cpp)
+  target_link_libraries(test_reachability PRIVATE nps_sliced_part TBB::tbb GTest::gtest_main)
+  list(APPEND NPS_TEST_TARGETS test_reachability)
+  if(NPS_REACHABILITY_CTEST)
+    gtest_discover_tests(test_reachability WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60
+      PROPERTIES LABELS reachability TIMEOUT 1800)
+  endif()
+endif()
+
 # libFuzzer targets: test/fuzz/<name>_fuzz.cpp -> fuzz_<name>, run by scripts/test_sanitizers
 # and bench/fuzz on the seeds of test/fuzz/corpus/<name>/.
 if(NPS_FUZZ)

@@ -1,0 +1,31 @@
+// Slices in-process (nps::Slicer) and judges the written G-code with nps::check, for the checker's tests.
+#include "reachability/sliced_part.hpp"
+
+#include <sstream>
+
+#include "nonplanar_slicer/pipeline/slicer.hpp"
+
+namespace nps::check {
+
+PrintConfig shipped_profile(const std::string& name, const std::vector<std::pair<std::string, std::string>>& overrides) {
+  PrintConfig config = load_profile(resolve_profile_path(name, default_package_dir() + "/config/printers"));
+  for (const auto& [key, value] : overrides) set_option(config, key, value);
+  return config;
+}
+
+SlicedPart slice_and_judge(const TriangleMesh& mesh, const PrintConfig& config, bool with_reachability) {
+  const Slicer slicer(config);
+  SliceResult result = slicer.plan(mesh);
+  std::ostringstream gcode;
+  slicer.write_gcode(result, gcode);
+  SlicedPart part;
+  part.gcode = gcode.str();
+  for (const NonplanarSurface& s : result.surfaces)
+    if (s.reason.rfind("flat", 0) != 0 && s.reason.rfind("too small", 0) != 0) part.slicer_report += "\n    slicer: " + std::string(verdict_name(s.verdict)) + ": " + s.reason;
+  TriangleMesh placed = mesh;
+  place_part(placed, config);
+  part.judgement = judge(placed, part.gcode, options_from(config), with_reachability);
+  return part;
+}
+
+}  // namespace nps::check

@@ -1,0 +1,27 @@
+// Slices a mesh in-process with a shipped profile and hands the G-code to the independent checker.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "checker/part_judgement.hpp"
+#include "nonplanar_slicer/config/print_config.hpp"
+#include "nonplanar_slicer/geometry/triangle_mesh.hpp"
+
+namespace nps::check {
+
+// A shipped profile ('name' under config/printers/) with 'overrides' (key, value) applied.
+PrintConfig shipped_profile(const std::string& name, const std::vector<std::pair<std::string, std::string>>& overrides = {});
+
+struct SlicedPart {
+  std::string gcode;
+  Judgement judgement;
+  std::string slicer_report;  // the slicer's verdict per candidate surface, for failure messages
+};
+
+// Places and slices 'mesh' with 'config', writes its G-code and judges it (with the brute-force
+// reachability when 'with_reachability').
+SlicedPart slice_and_judge(const TriangleMesh& mesh, const PrintConfig& config, bool with_reachability);
+
+}  // namespace nps::check
