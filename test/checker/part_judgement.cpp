@@ -135,7 +135,7 @@ Judgement judge(const TriangleMesh& mesh, const std::string& gcode, const CheckO
     std::vector<bool> clear;
     if (with_reachability) clear = reachable_points(columns, points, r.home_layer, o);
     std::map<int, std::size_t> over;
-    std::size_t kept = 0, reachable = 0, kept_unreachable = 0;
+    std::size_t kept = 0, reachable = 0, kept_unreachable = 0, kept_reachable = 0;
     for (std::size_t i = 0; i < points.size(); ++i) {
       j.cell_marks[points[i].first] |= static_cast<std::uint8_t>(kCandidate | (with_reachability && clear[i] ? kReachable : 0));
       const int id = replay.kept_surface[points[i].first];
@@ -145,10 +145,14 @@ Judgement judge(const TriangleMesh& mesh, const std::string& gcode, const CheckO
       ++over[id];
       ++kept;
       if (with_reachability && !is_clear) ++kept_unreachable;
+      if (is_clear) ++kept_reachable;
     }
     r.kept_mm2 = static_cast<double>(kept) * point_area;
     r.reachable_mm2 = with_reachability ? static_cast<double>(reachable) * point_area : -1.0;
     r.kept_unreachable_mm2 = static_cast<double>(kept_unreachable) * point_area;
+    r.kept_reachable_mm2 = static_cast<double>(kept_reachable) * point_area;
+    j.kept_reachable_mm2 += r.kept_reachable_mm2;
+    j.kept_unreachable_mm2 += r.kept_unreachable_mm2;
     for (const auto& [id, n] : over) r.gcode_surfaces.emplace_back(id, static_cast<double>(n) * point_area);
     j.kept_on_candidates_mm2 += r.kept_mm2;
     if (with_reachability) j.reachable_mm2 += r.reachable_mm2;
@@ -162,8 +166,8 @@ Judgement judge(const TriangleMesh& mesh, const std::string& gcode, const CheckO
 std::string Judgement::summary(std::size_t max_collisions) const {
   std::ostringstream out;
   out.precision(4);
-  out << collisions.size() << " collisions in " << samples << " samples; kept " << kept_on_candidates_mm2 << " of reachable "
-      << reachable_mm2 << " mm2 on " << surfaces.size() << " candidates; top shell paths off the model top by mean "
+ out << collisions.size() << " collisions in " << samples << " samples; kept " << kept_reachable_mm2 << " of reachable "
+      << reachable_mm2 << " mm2 (and " << kept_unreachable_mm2 << " mm2 unreachable) on " << surfaces.size() << " candidates; top shell paths off the model top by mean "
       << path_top.mean_mm << " max " << path_top.max_mm << " mm (" << path_top.cells << " samples); height field on kept area mean " << kept_top.mean_mm
       << " max " << kept_top.max_mm << " mm (" << kept_top.cells << " cells), on upward area mean " << upward_top.mean_mm
       << " max " << upward_top.max_mm << " mm; replay " << replay_s << " s, reachability " << reachability_s << " s\n";
@@ -171,7 +175,7 @@ std::string Judgement::summary(std::size_t max_collisions) const {
   for (const SurfaceResult& s : surfaces) {
     out << "  surface: " << s.surface.area_mm2 << " mm2, z " << s.surface.z_min << ".." << s.surface.z_max << ", slope "
         << s.surface.max_slope_deg << " deg, home layer " << s.home_layer << ": reachable " << s.reachable_mm2 << ", kept "
-        << s.kept_mm2 << " (" << s.kept_unreachable_mm2 << " unreachable) mm2; G-code surfaces";
+        << s.kept_reachable_mm2 << " of it and " << s.kept_unreachable_mm2 << " unreachable mm2; G-code surfaces";
     for (const auto& [id, area] : s.gcode_surfaces) out << " " << id << ":" << area;
     out << "\n";
   }

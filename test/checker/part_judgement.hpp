@@ -26,6 +26,7 @@ struct SurfaceResult {
   double reachable_mm2 = -1.0;     // -1 when reachability was not computed
   double kept_mm2 = 0.0;           // grid points under a depth-0 bead
   double kept_unreachable_mm2 = 0.0;
+  double kept_reachable_mm2 = 0.0;  // the reachable points that are kept: what "kept >= 95 % of reachable" counts
   std::vector<std::pair<int, double>> gcode_surfaces;  // G-code surface ids over it, with the area each covers
 };
 
@@ -51,7 +52,8 @@ struct Judgement {
   double kept_mm2 = 0.0;  // area under depth-0 beads (anywhere)
   std::vector<std::pair<int, double>> kept_by_gcode_surface;
   std::vector<SurfaceResult> surfaces;  // the candidates, largest first
-  double reachable_mm2 = 0.0, kept_on_candidates_mm2 = 0.0;  // sums over the candidates
+  // Sums over the candidates.
+  double reachable_mm2 = 0.0, kept_on_candidates_mm2 = 0.0, kept_reachable_mm2 = 0.0, kept_unreachable_mm2 = 0.0;
   double replay_s = 0.0, reachability_s = 0.0;
   // Per cell of 'frame', what lies there (CellMark bits), for pictures and debugging.
   GridFrame frame;

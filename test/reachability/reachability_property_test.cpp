@@ -50,9 +50,10 @@ const SlicedRun& run(const std::string& label, const PrintConfig& config, bool w
     const Judgement& j = r.sliced[i].judgement;
     std::ostringstream line;
     line << std::fixed << std::setprecision(1) << "[ measured ] " << label << " | " << r.parts[i].name << " | collisions "
-         << j.collisions.size() << " | reachable " << j.reachable_mm2 << " mm2 | kept " << j.kept_on_candidates_mm2 << " mm2 | ratio "
-         << std::setprecision(3) << (j.reachable_mm2 > 0 ? j.kept_on_candidates_mm2 / j.reachable_mm2 : 1.0) << " | path error mean "
-         << std::setprecision(4) << j.path_top.mean_mm << " mm | height field error on kept " << j.kept_top.mean_mm << " mm"
+         << j.collisions.size() << " | reachable " << j.reachable_mm2 << " mm2 | kept " << j.kept_reachable_mm2 << " mm2 | ratio "
+         << std::setprecision(3) << (j.reachable_mm2 > 0 ? j.kept_reachable_mm2 / j.reachable_mm2 : 1.0) << std::setprecision(1)
+         << " | kept unreachable " << j.kept_unreachable_mm2 << " mm2 | path error mean " << std::setprecision(4)
+         << j.path_top.mean_mm << " mm | height field error on kept " << j.kept_top.mean_mm << " mm"
          << (r.errors[i].empty() ? "" : " | slicer error: " + r.errors[i]) << "\n";
     std::cout << line.str();
   }
@@ -91,13 +92,13 @@ TEST(ReachabilityNozzleOnlyCone, KeepsAtLeast95PercentOfTheReachableAreaNonplana
   for (std::size_t i = 0; i < r.parts.size(); ++i) {
     ASSERT_TRUE(r.errors[i].empty()) << part_text(r, i) << ": slicer failed: " << r.errors[i];
     const Judgement& j = r.sliced[i].judgement;
-    if (j.kept_on_candidates_mm2 >= 0.95 * j.reachable_mm2) continue;
+    if (j.kept_reachable_mm2 >= 0.95 * j.reachable_mm2) continue;
     std::ostringstream surfaces;
     for (const SurfaceResult& s : j.surfaces)
       surfaces << "\n    candidate " << s.surface.area_mm2 << " mm2, z " << s.surface.z_min << ".." << s.surface.z_max << ": reachable "
-               << s.reachable_mm2 << ", kept " << s.kept_mm2 << " mm2";
+               << s.reachable_mm2 << ", kept " << s.kept_reachable_mm2 << " of it mm2";
     ADD_FAILURE() << part_text(r, i) << ": expected kept nonplanar area >= 95 % of the reachable " << j.reachable_mm2 << " mm2 ("
-                  << 0.95 * j.reachable_mm2 << " mm2), found " << j.kept_on_candidates_mm2 << " mm2" << surfaces.str()
+                  << 0.95 * j.reachable_mm2 << " mm2), found " << j.kept_reachable_mm2 << " mm2 of it kept" << surfaces.str()
                   << r.sliced[i].slicer_report;
   }
 }

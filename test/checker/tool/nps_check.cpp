@@ -18,7 +18,8 @@ namespace {
 const char* kUsage =
     "usage: nps_check judge MODEL GCODE [--profile NAME|FILE] [--set key=value ...] [--no-reach] [--collisions N]\n"
     "         replays GCODE (sliced from MODEL with that profile and those options) and prints one line\n"
-    "         'collisions=.. reachable_mm2=.. kept_mm2=.. ratio=.. top_error_mean_mm=.. top_error_max_mm=..'\n"
+    "         'collisions=.. reachable_mm2=.. kept_mm2=.. (of the reachable) kept_unreachable_mm2=.. ratio=..\n"
+    "         path_error_mean_mm=.. (top shell nozzle path against the model top) ...'\n"
     "         then the collisions (up to N, default 5) and the candidate surfaces\n"
     "       nps_check parts OUT_DIR [COUNT]\n"
     "         writes generated parts seed 1..COUNT (default 50) and the hand-made cases as binary STL\n";
@@ -95,9 +96,9 @@ int judge(const std::vector<std::string>& args) {
   std::stringstream text;
   text << in.rdbuf();
   const nps::check::Judgement j = nps::check::judge(mesh, text.str(), nps::check::options_from(config), reach);
-  std::printf("collisions=%zu reachable_mm2=%.1f kept_mm2=%.1f ratio=%.3f path_error_mean_mm=%.4f path_error_max_mm=%.3f top_error_mean_mm=%.4f top_error_max_mm=%.3f upward_top_error_mean_mm=%.4f\n",
-              j.collisions.size(), j.reachable_mm2, j.kept_on_candidates_mm2,
-              j.reachable_mm2 > 0 ? j.kept_on_candidates_mm2 / j.reachable_mm2 : 0.0, j.path_top.mean_mm, j.path_top.max_mm, j.kept_top.mean_mm, j.kept_top.max_mm,
+  std::printf("collisions=%zu reachable_mm2=%.1f kept_mm2=%.1f kept_unreachable_mm2=%.1f ratio=%.3f path_error_mean_mm=%.4f path_error_max_mm=%.3f top_error_mean_mm=%.4f top_error_max_mm=%.3f upward_top_error_mean_mm=%.4f\n",
+              j.collisions.size(), j.reachable_mm2, j.kept_reachable_mm2, j.kept_unreachable_mm2,
+              j.reachable_mm2 > 0 ? j.kept_reachable_mm2 / j.reachable_mm2 : 1.0, j.path_top.mean_mm, j.path_top.max_mm, j.kept_top.mean_mm, j.kept_top.max_mm,
               j.upward_top.mean_mm);
   std::cout << j.summary(shown);
   if (!image.empty()) write_picture(j, image);
