@@ -173,6 +173,7 @@ if(CATKIN_ENABLE_TESTING OR NOT DEFINED CATKIN_ENABLE_TESTING)
   target_include_directories(nps_sliced_part PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/test)
   target_link_libraries(nps_sliced_part PUBLIC nps_check nps_core nps_test_support)
   add_executable(test_checker ${CMAKE_CURRENT_SOURCE_DIR}/test/reachability/checker_can_fail_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/test/reachability/generated_parts_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test/reachability/thesis_models_replay_test.cpp)
   target_link_libraries(test_checker PRIVATE nps_sliced_part GTest::gtest_main)
   list(APPEND NPS_TEST_TARGETS test_checker)

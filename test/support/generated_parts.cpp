@@ -146,7 +146,7 @@ TriangleMesh make_overlapping_domes() {
     return std::sqrt(sphere * sphere - d2) - std::sqrt(sphere * sphere - footprint * footprint);
   };
   const auto height = [&](double x, double y) {
-    return 3.0 + std::max(cap(x, y, 22.0, 22.0, 15.0, 18.0), cap(x, y, 46.0, 22.0, 17.0, 26.0));
+    return 3.0 + std::max(cap(x, y, 22.0, 22.0, 15.0, 18.0), cap(x, y, 46.0, 22.0, 17.0, 31.5));
   };
   return make_heightfield_block(68.0, 44.0, 136, height, "overlapping domes");
 }
@@ -171,7 +171,7 @@ std::vector<GeneratedPart> make_hand_made_cases() {
     p.mesh = std::move(mesh);
     cases.push_back(std::move(p));
   };
-  add("overlapping domes", "68 x 44 mm plate, domes 18 deg (r 15) and 26 deg (r 17) at edge, 24 mm apart", make_overlapping_domes());
+  add("overlapping domes", "68 x 44 mm plate, domes 18 deg (r 15) and 31.5 deg (r 17) steep at their edges, 24 mm apart: the valley rises at 26 deg", make_overlapping_domes());
   add("ramp with post", "6 deg ramp 50 x 36 mm, 6 x 6 x 14 mm post in its middle", make_ramp_with_post());
   add("ramp, wall at low end", "5 deg ramp 40 x 30 mm, 20 mm wall at its low end", make_ramp_beside_wall(false));
   add("ramp, wall at high end", "5 deg ramp 40 x 30 mm, 20 mm wall at its high end", make_ramp_beside_wall(true));

@@ -25,8 +25,8 @@ GeneratedPart make_generated_part(std::uint32_t seed);
 // make_generated_part for seeds first_seed .. first_seed + count - 1.
 std::vector<GeneratedPart> make_generated_parts(int count, std::uint32_t first_seed = 1);
 
-// Two overlapping shallow domes on a 3 mm plate: the lower one at most 18 degrees steep, the
-// valley between them rising at about 26 degrees up the higher one.
+// Two overlapping shallow domes on a 3 mm plate: the lower one (2.4 mm high) at most 18 degrees
+// steep, the higher one (4.7 mm) rising from the valley between them at about 26 degrees.
 TriangleMesh make_overlapping_domes();
 
 // A 6 degree ramp 50 x 36 mm with a 6 x 6 x 14 mm post in its middle.
