@@ -26,7 +26,11 @@ const char* kUsage =
 
 std::string file_name(const std::string& name) {
   std::string out;
-  for (char c : name) out += (std::isalnum(static_cast<unsigned char>(c)) ? c : '_');
+  for (char c : name) {
+    const bool word = std::isalnum(static_cast<unsigned char>(c));
+    if (word) out += c;
+    else if (!out.empty() && out.back() != '_') out += '_';
+  }
   return out;
 }
 
