@@ -144,9 +144,12 @@ TEST(CheckerJudgement, UncoveredReachableSurfaceShowsAsReachableButNotKept) {
 }
 
 TEST(CheckerReachability, PointsBesideATallPostAreUnreachableAndTheRestReachable) {
-  // A 3 degree ramp 30 x 30 mm (2.0 .. 3.57 mm) with a 4 x 4 x 20 mm post in its middle. At the
-  // home layer (top 3.5 mm) the post stands 0.6-0.8 mm above the ramp beside it, so the 45 degree
-  // cone meets it from points closer than that: a band of ~0.7 mm around the post (~12 mm2).
+  // A 3 degree ramp 30 x 30 mm (2.0 .. 3.57 mm) with a 4 x 4 x 20 mm post at x, y = 13..17. At
+  // the home layer (top 3.5 mm) the post stands dz = 3.5 - (2 + x tan 3) above the ramp beside it
+  // (0.82 mm at its low face, 0.61 at its high face), and a 45 degree cone meets it from points
+  // closer than dz (its face cells' centres 0.05 mm inside the face): bands of 0.77 and 0.56 mm
+  // along the low and high faces, 0.665 mm on average along the other two, quarter discs of
+  // ~0.7 mm at the corners: 4 * (0.77 + 0.56 + 2 * 0.665) + pi * 0.7^2 = 12.2 mm2.
   const TriangleMesh part = models::make_shells(
       {{models::make_ramp(3.0, 30.0, 30.0, 2.0), Vec3::Zero()}, {models::make_box(Vec3(4.0, 4.0, 20.0)), Vec3(13.0, 13.0, 0.0)}},
       "ramp and post");
@@ -154,8 +157,7 @@ TEST(CheckerReachability, PointsBesideATallPostAreUnreachableAndTheRestReachable
   ASSERT_EQ(j.surfaces.size(), 1u);
   const SurfaceResult& s = j.surfaces[0];
   EXPECT_NEAR(s.points_mm2, 900.0 - 16.0, 15.0) << "the post's footprint is no top";
-  EXPECT_LT(s.reachable_mm2, s.points_mm2 - 6.0) << "beside the post the cone meets it";
-  EXPECT_GT(s.reachable_mm2, s.points_mm2 - 25.0) << "away from the post the ramp is reachable";
+  EXPECT_NEAR(s.points_mm2 - s.reachable_mm2, 12.2, 2.5) << "unreachable area beside the post (0.2 mm grid)";
 }
 
 }  // namespace
