@@ -21,23 +21,29 @@ void deposit(Replay& r, const Move& m, double kept_margin_mm) {
   const double radius = 0.5 * m.width_mm, reach = radius + (top_shell ? kept_margin_mm : 0.0);
   const Vec2 a = m.from.head<2>(), b = m.to.head<2>(), d = b - a;
   const double len2 = d.squaredNorm();
-  int ix0, iy0, ix1, iy1;
-  f.cell_range(a.cwiseMin(b) - Vec2::Constant(reach), a.cwiseMax(b) + Vec2::Constant(reach), ix0, iy0, ix1, iy1);
-  for (int iy = iy0; iy <= iy1; ++iy)
-    for (int ix = ix0; ix <= ix1; ++ix) {
-      const Vec2 c = f.centre(ix, iy);
-      const double t = len2 > 0.0 ? std::clamp((c - a).dot(d) / len2, 0.0, 1.0) : 0.0;
-      const double distance2 = (a + t * d - c).squaredNorm();
-      if (distance2 > reach * reach) continue;
-      const std::size_t cell = f.index(ix, iy);
-      if (top_shell) r.kept_surface[cell] = m.surface;
-      if (distance2 > radius * radius) continue;
-      if (r.printed.raise(ix, iy, m.from.z() + t * (m.to.z() - m.from.z()))) {
-        r.top_line[cell] = m.line;
-        r.top_surface[cell] = m.surface;
+  // Chunks of about 1 mm, each with its own box of cells: a diagonal line's whole box would be
+  // mostly empty. Cells in two boxes are visited twice, which changes nothing.
+  const int chunks = std::max(1, static_cast<int>(std::ceil(std::sqrt(len2))));
+  for (int k = 0; k < chunks; ++k) {
+    const Vec2 p = a + d * (static_cast<double>(k) / chunks), q = a + d * (static_cast<double>(k + 1) / chunks);
+    int ix0, iy0, ix1, iy1;
+    f.cell_range(p.cwiseMin(q) - Vec2::Constant(reach), p.cwiseMax(q) + Vec2::Constant(reach), ix0, iy0, ix1, iy1);
+    for (int iy = iy0; iy <= iy1; ++iy)
+      for (int ix = ix0; ix <= ix1; ++ix) {
+        const Vec2 c = f.centre(ix, iy);
+        const double t = len2 > 0.0 ? std::clamp((c - a).dot(d) / len2, 0.0, 1.0) : 0.0;
+        const double distance2 = (a + t * d - c).squaredNorm();
+        if (distance2 > reach * reach) continue;
+        const std::size_t cell = f.index(ix, iy);
+        if (top_shell) r.kept_surface[cell] = m.surface;
+        if (distance2 > radius * radius) continue;
+        if (r.printed.raise(ix, iy, m.from.z() + t * (m.to.z() - m.from.z()))) {
+          r.top_line[cell] = m.line;
+          r.top_surface[cell] = m.surface;
+        }
+        if (top_shell) r.visible_surface[cell] = m.surface;
       }
-      if (top_shell) r.visible_surface[cell] = m.surface;
-    }
+  }
 }
 
 }  // namespace
@@ -79,7 +85,10 @@ Replay replay_moves(const MoveList& moves, const CheckOptions& o, const GridFram
     const double reach = std::max((m.to - m.from).head<2>().norm(), std::abs(m.to.z() - m.from.z()));
     const int steps = std::max(1, static_cast<int>(std::ceil(reach / o.sample_step_mm)));
     Collision worst;
-    for (int k = first ? 0 : 1; k <= steps; ++k) {
+    // No sample of a move that stays at or above all material can meet any (planar layers, lifts).
+    const bool clear_above = static_cast<double>(r.printed.highest()) - std::min(m.from.z(), m.to.z()) <= o.min_penetration_mm;
+    if (clear_above) r.samples += static_cast<std::size_t>(steps + (first ? 1 : 0));
+    for (int k = first ? 0 : 1; !clear_above && k <= steps; ++k) {
       const Vec3 tip = m.from + (m.to - m.from) * (static_cast<double>(k) / steps);
       ++r.samples;
       const ConeContact c = r.printed.deepest_in_cone(tip, o.cone, std::max(o.min_penetration_mm, worst.penetration_mm));

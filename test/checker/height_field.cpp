@@ -46,6 +46,7 @@ bool HeightField::raise(int ix, int iy, double z) {
   float& cell = levels_[0][frame_.index(ix, iy)];
   if (value <= cell) return false;
   cell = value;
+  highest_ = std::max(highest_, value);
   for (std::size_t k = 1; k < levels_.size(); ++k) {
     ix /= 4;
     iy /= 4;
@@ -60,6 +61,8 @@ void HeightField::assign(const std::vector<float>& z) {
   if (z.size() != levels_[0].size()) throw std::invalid_argument("height field assign: wrong cell count");
   levels_[0] = z;
   rebuild_above(0);
+  highest_ = kEmpty;
+  for (float v : levels_.back()) highest_ = std::max(highest_, v);
 }
 
 void HeightField::rebuild_above(int level) {

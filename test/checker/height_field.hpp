@@ -44,6 +44,8 @@ class HeightField {
   const GridFrame& frame() const { return frame_; }
   float at(std::size_t cell) const { return levels_[0][cell]; }
   bool is_empty(std::size_t cell) const { return levels_[0][cell] == kEmpty; }
+  // The highest material anywhere (kEmpty when none).
+  float highest() const { return highest_; }
   // Raises cell (ix, iy) to 'z' when it is lower; true when it was raised.
   bool raise(int ix, int iy, double z);
   // Sets every cell at once from 'z' (one per cell, kEmpty for none) and rebuilds the pyramid.
@@ -62,6 +64,7 @@ class HeightField {
   // levels_[0] are the cells; levels_[k] holds the maximum of 4^k x 4^k cells.
   std::vector<std::vector<float>> levels_;
   std::vector<int> level_nx_, level_ny_;
+  float highest_ = kEmpty;
 };
 
 }  // namespace nps::check
