@@ -113,6 +113,20 @@ add_executable(nps_make_models tools/nps_make_models.cpp)
 target_link_libraries(nps_make_models PRIVATE nps_test_support)
 set_target_properties(nps_make_models PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 
+# The independent checker (test/checker, namespace nps::check): G-code replay against the head's
+# cone, top error, kept and brute-force reachable nonplanar area. It shares no code with
+# nonplanar/, collision/ or gcode/, so it cannot agree with them on a mistake.
+file(GLOB CHECK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/checker/*.cpp)
+add_library(nps_check STATIC ${CHECK_SOURCES})
+target_include_directories(nps_check PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/test)
+target_compile_options(nps_check PRIVATE -Wall -Wextra)
+target_link_libraries(nps_check PUBLIC nps_geometry nps_config TBB::tbb)
+# nps_check judge MODEL GCODE ... and nps_check parts OUT_DIR (the generated parts as STL).
+add_executable(nps_check_tool test/checker/tool/nps_check.cpp)
+set_target_properties(nps_check_tool PROPERTIES OUTPUT_NAME nps_check
+  RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+target_link_libraries(nps_check_tool PRIVATE nps_check nps_test_support nps_core)
+
 # A virtual Marlin printer on a pseudo-terminal, for the driver's tests, benchmark and demo. It
 # shares no code with the driver, so the two cannot agree on a mistake.
 file(GLOB VIRTUAL_PRINTER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/virtual_printer/*.cpp)
@@ -147,6 +161,30 @@ if(CATKIN_ENABLE_TESTING OR NOT DEFINED CATKIN_ENABLE_TESTING)
         DISCOVERY_TIMEOUT 60)
     endif()
   endforeach()
+endif()
+
+# The checker's own tests and the replay of the thesis models (test/reachability/*_test.cpp but the
+# property tests) run in ctest. test_reachability holds the property tests on the generated parts,
+# which judge the slicer's clearance against the brute force (issue 11); they are built always and
+# join ctest (label 'reachability') with -DNPS_REACHABILITY_CTEST=ON.
+option(NPS_REACHABILITY_CTEST "Run the reachability property tests (test_reachability) in ctest" OFF)
+if(CATKIN_ENABLE_TESTING OR NOT DEFINED CATKIN_ENABLE_TESTING)
+  add_library(nps_sliced_part STATIC ${CMAKE_CURRENT_SOURCE_DIR}/test/reachability/sliced_part.cpp)
+  target_include_directories(nps_sliced_part PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/test)
+  target_link_libraries(nps_sliced_part PUBLIC nps_check nps_core nps_test_support)
+  add_executable(test_checker ${CMAKE_CURRENT_SOURCE_DIR}/test/reachability/checker_can_fail_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/test/reachability/generated_parts_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/test/reachability/thesis_models_replay_test.cpp)
+  target_link_libraries(test_checker PRIVATE nps_sliced_part GTest::gtest_main)
+  list(APPEND NPS_TEST_TARGETS test_checker)
+  gtest_discover_tests(test_checker WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+  add_executable(test_reachability ${CMAKE_CURRENT_SOURCE_DIR}/test/reachability/reachability_property_test.cpp)
+  target_link_libraries(test_reachability PRIVATE nps_sliced_part TBB::tbb GTest::gtest_main)
+  list(APPEND NPS_TEST_TARGETS test_reachability)
+  if(NPS_REACHABILITY_CTEST)
+    gtest_discover_tests(test_reachability WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60
+      PROPERTIES LABELS reachability TIMEOUT 1800)
+  endif()
 endif()
 
 # libFuzzer targets: test/fuzz/<name>_fuzz.cpp -> fuzz_<name>, run by scripts/test_sanitizers
