@@ -23,9 +23,9 @@ HeadBlocks::HeadBlocks(const HeadUnderside& head) : head_(head) {
       for (int dy = dy0; dy < dy0 + kBlock; ++dy)
         for (int dx = dx0; dx < dx0 + kBlock; ++dx) lowest = std::min(lowest, head.lowest(dx, dy));
       if (lowest == HeadUnderside::kNone) continue;
-      const auto nearest = [](int first) { return first > 0 ? first : (first + kBlock - 1 < 0 ? -(first + kBlock - 1) : 0); };
-      const float nearest_mm = static_cast<float>(std::hypot(nearest(dx0), nearest(dy0)) * head.cell_mm());
-      blocks_.push_back({dx0, dy0, lowest, nearest_mm});
+      const auto farthest = [](int first) { return std::max(std::abs(first), std::abs(first + kBlock - 1)); };
+      const float farthest_mm = static_cast<float>(std::hypot(farthest(dx0), farthest(dy0)) * head.cell_mm());
+      blocks_.push_back({dx0, dy0, lowest, farthest_mm});
       lowest_ = std::min(lowest_, lowest);
     }
 }
@@ -80,7 +80,7 @@ void find_head_hits(const MaterialHeights& material, const HeadBlocks& head, con
   for (const HeadBlocks::Block& b : head.blocks()) {
     if (material.highest() - b.lowest <= lowest_tip) continue;
     if (b.lowest >= rise_mm) continue;
-    if (slope != HeadUnderside::kNone && b.lowest >= slope * b.nearest_mm + slack_mm) continue;
+    if (slope != HeadUnderside::kNone && b.lowest >= slope * b.farthest_mm + slack_mm) continue;
     reachable.push_back(b);
   }
   const HeadUnderside& under = head.head();

@@ -101,10 +101,32 @@ class ReachabilityWalk {
       for (int shell = 0; shell < options.shells; ++shell)
         events_.push_back({std::max(0, sc.home - shell), static_cast<int>(s), shell});
     }
+    mark_buried(layers, options.shell_height_mm);
     // The print order of plan_once: by layer, the deeper shells of a layer first.
     std::stable_sort(events_.begin(), events_.end(), [](const ShellEvent& a, const ShellEvent& b) {
       return a.layer != b.layer ? a.layer < b.layer : a.shell > b.shell;
     });
+  }
+
+  // Where the part goes on right above a surface (a post standing on it, another shell of the
+  // mesh over it), the surface is inside the part, not its top: it prints planar.
+  void mark_buried(const std::vector<Layer>& layers, double layer_height_mm) {
+    const double cell_area = grid_.cell_mm * grid_.cell_mm;
+    for (std::size_t j = 0; j < layers.size(); ++j) {
+      const double slice_z = layers[j].slice_z_mm;
+      for (const CellRun& run : rasters_[j]) {
+        for (int x = run.x0; x <= run.x1; ++x) {
+          const std::size_t q = grid_.index(x, run.y);
+          if (owner_[q] < 0) continue;
+          SurfaceCells& sc = surfaces_[static_cast<std::size_t>(owner_[q])];
+          const auto k = static_cast<std::size_t>(owner_cell_[q]);
+          const double above = slice_z - sc.height[k];
+          if (!sc.tested[k] || !sc.kept[k] || above <= 1e-6 || above > 1.5 * layer_height_mm) continue;
+          sc.kept[k] = 0;
+          sc.cut_by_part["the part itself, standing on it"] += cell_area;
+        }
+      }
+    }
   }
 
   bool run() {
@@ -188,10 +210,10 @@ class ReachabilityWalk {
         sc.lower_blocked[static_cast<std::size_t>(e.shell)][k] = 1;
         continue;
       }
-      sc.kept[k] = 0;
       changed = true;
       sc.cut_by_part[head_.head().part_names()[static_cast<std::size_t>(hits[i])]] += cell_area;
       if (sc.first_cut_layer < 0 || e.layer < sc.first_cut_layer) sc.first_cut_layer = e.layer;
+      cut_with_neighbours(e.surface, k);
     }
     // The shell is printed now (where its surface is kept: a hole of a lower shell still
     // counts, which errs on the side of more material).
@@ -201,6 +223,22 @@ class ReachabilityWalk {
       h = std::max(h, sc.height[k] - depth);
     }
     return changed;
+  }
+
+  // Cuts cell 'k' of 'sc' and its neighbours: the tip of a path near the cut may stand anywhere
+  // in a kept cell next to it, and the projection's border beyond the tested cells' centres
+  // (never tested itself) must not be left as a sliver that still prints nonplanar.
+  void cut_with_neighbours(int surface, std::size_t k) {
+    SurfaceCells& sc = surfaces_[static_cast<std::size_t>(surface)];
+    const int q = sc.cells[k];
+    const int x = q % grid_.columns, y = q / grid_.columns;
+    sc.kept[k] = 0;
+    for (int ny = std::max(0, y - 1); ny <= std::min(grid_.rows - 1, y + 1); ++ny)
+      for (int nx = std::max(0, x - 1); nx <= std::min(grid_.columns - 1, x + 1); ++nx) {
+        const std::size_t n = grid_.index(nx, ny);
+        if (owner_[n] != surface) continue;
+        sc.kept[static_cast<std::size_t>(owner_cell_[n])] = 0;
+      }
   }
 
   const CellGrid& grid_;
@@ -309,7 +347,11 @@ ReachabilityResult check_reachability(const TriangleMesh& mesh, const std::vecto
         blocked[static_cast<std::size_t>(sc.cells[k])] = 1;
         any = true;
       }
-      if (any) result.shell_holes.push_back({sc.surface->id, shell, cells_to_polygons(grid, blocked)});
+      if (any) {
+        // Grown by a cell, as the cut of the top shell is.
+        result.shell_holes.push_back(
+            {sc.surface->id, shell, offset_ex(cells_to_polygons(grid, blocked), scaled(grid.cell_mm))});
+      }
     }
   }
   return result;

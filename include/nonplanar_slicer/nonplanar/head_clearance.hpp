@@ -19,7 +19,7 @@ class HeadBlocks {
   struct Block {
     int dx0, dy0;       // first offset of the block (multiples of kBlock)
     float lowest;       // of the head over the block
-    float nearest_mm;   // distance of the block's nearest offset from the tip
+    float farthest_mm;  // distance of the block's farthest offset from the tip
   };
   const std::vector<Block>& blocks() const { return blocks_; }
   const HeadUnderside& head() const { return head_; }
