@@ -115,11 +115,16 @@ set_target_properties(nps_make_models PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATK
 
 # A virtual Marlin printer on a pseudo-terminal, for the driver's tests, benchmark and demo. It
 # shares no code with the driver, so the two cannot agree on a mistake.
+# The printer model (nps_marlin_model) is a library so the driver's gtests drive the same model
+# in simulated time that the program runs on a pty: one printer model, not two.
 file(GLOB VIRTUAL_PRINTER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/virtual_printer/*.cpp)
-add_executable(nps_virtual_printer tools/nps_virtual_printer.cpp ${VIRTUAL_PRINTER_SOURCES})
-target_include_directories(nps_virtual_printer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tools)
+add_library(nps_marlin_model STATIC ${VIRTUAL_PRINTER_SOURCES})
+target_include_directories(nps_marlin_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
+target_compile_options(nps_marlin_model PRIVATE -Wall -Wextra)
+target_link_libraries(nps_marlin_model PUBLIC util)
+add_executable(nps_virtual_printer tools/nps_virtual_printer.cpp)
 target_compile_options(nps_virtual_printer PRIVATE -Wall -Wextra)
-target_link_libraries(nps_virtual_printer PRIVATE Threads::Threads util)
+target_link_libraries(nps_virtual_printer PRIVATE nps_marlin_model Threads::Threads)
 set_target_properties(nps_virtual_printer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # One gtest executable per core folder: test/<folder>/*.cpp -> test_<folder>.
@@ -141,7 +146,7 @@ if(CATKIN_ENABLE_TESTING OR NOT DEFINED CATKIN_ENABLE_TESTING)
       endif()
       if(folder STREQUAL "driver")
         add_dependencies(test_${folder} nps_virtual_printer)
-        target_link_libraries(test_${folder} PRIVATE util)
+        target_link_libraries(test_${folder} PRIVATE nps_marlin_model util)
       endif()
       gtest_discover_tests(test_${folder} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
         DISCOVERY_TIMEOUT 60)

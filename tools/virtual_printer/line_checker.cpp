@@ -42,11 +42,12 @@ std::optional<unsigned> parse_checksum(std::string_view text) {
 }
 
 // The value of the N parameter of an M110 command, if it has one.
-std::optional<std::uint32_t> m110_target(const std::string& command) {
+std::optional<std::int64_t> m110_target(const std::string& command) {
   for (std::size_t i = 4; i < command.size(); ++i) {
-    if ((command[i] == 'N' || command[i] == 'n') && i + 1 < command.size() &&
-        std::isdigit(static_cast<unsigned char>(command[i + 1]))) {
-      return static_cast<std::uint32_t>(std::strtoul(command.c_str() + i + 1, nullptr, 10));
+    const bool number_follows = i + 1 < command.size() && (std::isdigit(static_cast<unsigned char>(command[i + 1])) ||
+                                                           command[i + 1] == '-');
+    if ((command[i] == 'N' || command[i] == 'n') && number_follows) {
+      return std::strtoll(command.c_str() + i + 1, nullptr, 10);
     }
   }
   return std::nullopt;
@@ -69,17 +70,19 @@ CheckedLine LineChecker::check(std::string_view raw) const {
   const std::string_view text = trim(raw);
   if (text.empty() || text[0] == ';') return line;
 
-  const bool numbered = (text[0] == 'N' || text[0] == 'n') && text.size() > 1 &&
-                        std::isdigit(static_cast<unsigned char>(text[1]));
+  // Marlin reads the number with strtol: a sign is allowed (printcore's first line is N-1 M110).
+  const std::size_t digits_at = text.size() > 2 && text[1] == '-' ? 2 : 1;
+  const bool numbered = (text[0] == 'N' || text[0] == 'n') && text.size() > digits_at &&
+                        std::isdigit(static_cast<unsigned char>(text[digits_at]));
   std::size_t body_start = 0;
   if (numbered) {
-    std::size_t i = 1;
-    std::uint64_t n = 0;
+    std::size_t i = digits_at;
+    std::int64_t n = 0;
     while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) {
-      n = std::min<std::uint64_t>(n * 10 + static_cast<unsigned>(text[i] - '0'), UINT32_MAX);
+      n = std::min<std::int64_t>(n * 10 + (text[i] - '0'), INT32_MAX);
       ++i;
     }
-    line.number = static_cast<std::uint32_t>(n);
+    line.number = digits_at == 2 ? -n : n;
     body_start = i;
   }
   // The checksum covers every byte before the last '*' (a comment after it is not covered).

@@ -16,9 +16,9 @@ struct CheckedLine {
   };
   Verdict verdict = Verdict::Empty;
   std::string command;                  // without N<n>, *<cs> and comment, trimmed
-  std::optional<std::uint32_t> number;  // the line's N, if it had one
+  std::optional<std::int64_t> number;   // the line's N, if it had one (printcore starts with N-1)
   bool sets_numbering = false;          // an M110: the number that follows is set, not checked
-  std::uint32_t last_line_after = 0;    // the last line number once this line is accepted
+  std::int64_t last_line_after = 0;     // the last line number once this line is accepted
   std::string error;                    // "checksum mismatch", ...
   bool duplicate = false;               // refused because its number was already executed
 };
@@ -29,10 +29,10 @@ class LineChecker {
   CheckedLine check(std::string_view raw) const;
   // The line was executed: its number becomes the last one.
   void accept(const CheckedLine& line) { last_line_ = line.last_line_after; }
-  std::uint32_t last_line() const { return last_line_; }
+  std::int64_t last_line() const { return last_line_; }
 
  private:
-  std::uint32_t last_line_ = 0;
+  std::int64_t last_line_ = 0;  // Marlin's gcode_LastN, a long
 };
 
 // The word a command starts with, upper-cased ("G1", "M110"), "" for none.

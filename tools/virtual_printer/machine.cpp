@@ -50,16 +50,20 @@ bool has_letter(const std::string& command, char letter) {
 }  // namespace
 
 Machine::Machine(const MachineOptions& options, double now_s)
-    : options_(options), hotend_(options.heat_rate_c_per_s), bed_(options.heat_rate_c_per_s) {
+    : options_(options),
+      hotend_(options.heat_rate_c_per_s),
+      bed_(options.heat_rate_c_per_s),
+      planner_(options.planner_blocks) {
   hotend_.update(now_s);
   bed_.update(now_s);
 }
 
 std::string Machine::start(const std::string& command, double now_s, std::vector<std::string>& out) {
   const std::string word = command_word(command);
-  if (word == "G0" || word == "G1" || word == "G2" || word == "G3") move(command);
+  if (word == "G0" || word == "G1" || word == "G2" || word == "G3") move(command, now_s);
   else if (word == "G28" || word == "G29") home(command, now_s);
-  else if (word == "G4") wait_for(parameter(command, 'P').value_or(0.0) / 1000.0 + parameter(command, 'S').value_or(0.0), now_s);
+  else if (word == "G4") after_planner(parameter(command, 'P').value_or(0.0) / 1000.0 + parameter(command, 'S').value_or(0.0), now_s);
+  else if (word == "M400") after_planner(0.0, now_s);
   else if (word == "G90") relative_xyz_ = relative_e_ = false;
   else if (word == "G91") relative_xyz_ = relative_e_ = true;
   else if (word == "M82") relative_e_ = false;
@@ -75,17 +79,54 @@ std::string Machine::start(const std::string& command, double now_s, std::vector
     auto_report_interval_s_ = std::max(0.0, parameter(command, 'S').value_or(0.0));
     next_auto_report_s_ = now_s + auto_report_interval_s_;
   }
-  // Everything else (fans, M400 with no planner to drain, M84, T0, M117 ...) just succeeds.
+  // Everything else (fans, M84, T0, M117 ...) just succeeds.
   return "";
 }
 
-void Machine::move(const std::string& command) {
+void Machine::move(const std::string& command, double now_s) {
+  if (const auto feed = parameter(command, 'F'); feed && *feed > 0) feed_rate_mm_s_ = *feed / 60.0;
+  double travel[4] = {0, 0, 0, 0};
   for (int axis = 0; axis < 4; ++axis) {
     const auto value = parameter(command, kAxes[axis]);
     if (!value) continue;
     const bool relative = axis == 3 ? relative_e_ : relative_xyz_;
-    position_[axis] = relative ? position_[axis] + *value : *value;
+    const double target = relative ? position_[axis] + *value : *value;
+    travel[axis] = target - position_[axis];
+    position_[axis] = target;
   }
+  double length = std::sqrt(travel[0] * travel[0] + travel[1] * travel[1] + travel[2] * travel[2]);
+  if (length == 0) length = std::fabs(travel[3]);  // a retraction or prime moves the extruder alone
+  const double seconds = length / feed_rate_mm_s_ * options_.time_scale;
+  if (seconds <= 0) return;
+  planner_.update(now_s);
+  if (!planner_.full()) {
+    planner_.add(seconds, now_s);
+    return;
+  }
+  Wait wait;
+  wait.kind = Wait::Kind::PlannerRoom;
+  wait.seconds = seconds;
+  wait.next_message_s = now_s + options_.busy_interval_s;
+  wait_ = wait;
+}
+
+void Machine::after_planner(double seconds, double now_s) {
+  planner_.update(now_s);
+  if (planner_.empty()) {
+    wait_for(seconds, now_s);
+    return;
+  }
+  Wait wait;
+  wait.kind = Wait::Kind::PlannerEmpty;
+  wait.seconds = seconds;
+  wait.next_message_s = now_s + options_.busy_interval_s;
+  wait_ = wait;
+}
+
+void Machine::keep_alive(Wait& wait, double now_s, std::vector<std::string>& out) {
+  if (now_s < wait.next_message_s) return;
+  out.push_back("echo:busy: processing");
+  wait.next_message_s = now_s + options_.busy_interval_s;
 }
 
 void Machine::home(const std::string& command, double now_s) {
@@ -93,7 +134,7 @@ void Machine::home(const std::string& command, double now_s) {
   for (int axis = 0; axis < 3; ++axis) {
     if (!any_axis || has_letter(command, kAxes[axis])) position_[axis] = 0.0;
   }
-  wait_for(options_.home_seconds, now_s);
+  after_planner(options_.home_seconds, now_s);
 }
 
 void Machine::set_position(const std::string& command) {
@@ -135,9 +176,20 @@ void Machine::advance(double now_s, std::vector<std::string>& out) {
       wait_.reset();
       return;
     }
-    if (now_s >= wait.next_message_s) {
-      out.push_back("echo:busy: processing");
-      wait.next_message_s = now_s + options_.busy_interval_s;
+    keep_alive(wait, now_s, out);
+    return;
+  }
+  if (wait.kind == Wait::Kind::PlannerRoom || wait.kind == Wait::Kind::PlannerEmpty) {
+    planner_.update(now_s);
+    if (wait.kind == Wait::Kind::PlannerRoom && !planner_.full()) {
+      planner_.add(wait.seconds, now_s);
+      wait_.reset();
+    } else if (wait.kind == Wait::Kind::PlannerEmpty && planner_.empty()) {
+      const double then_s = wait.seconds;
+      wait_.reset();
+      wait_for(then_s, now_s);
+    } else {
+      keep_alive(wait, now_s, out);
     }
     return;
   }
@@ -161,6 +213,8 @@ double Machine::next_event_s(double now_s) const {
   if (wait_) {
     next = wait_->next_message_s;
     if (wait_->kind == Wait::Kind::Timed) next = std::min(next, wait_->end_s);
+    else if (wait_->kind == Wait::Kind::PlannerRoom || wait_->kind == Wait::Kind::PlannerEmpty)
+      next = std::min(next, planner_.next_finish_s());
     // A heater reaches its target between reports: look often enough to answer promptly.
     else next = std::min(next, now_s + kHeatingCheckIntervalS);
   }
@@ -170,6 +224,7 @@ double Machine::next_event_s(double now_s) const {
 
 void Machine::halt() {
   wait_.reset();
+  planner_.clear();
   halted_ = true;
 }
 

@@ -22,13 +22,18 @@ const char* kUsage =
     "  --log FILE                   every executed command, one per line, without N and checksum\n"
     "  --stats FILE                 JSON statistics written at exit\n"
     "  --advanced-ok                answer 'ok N<line> P<planner> B<buffer>' instead of 'ok'\n"
+    "  --time-scale X               a move takes length / feed rate x X seconds (default 1: real\n"
+    "                               time; 0: at once)\n"
+    "  --rx-buffer N                bytes of the RX ring; more are lost (default 128)\n"
+    "  --bufsize N                  commands the queue holds, the executing one included (default 4)\n"
+    "  --planner-blocks N           moves the planner holds (default 16)\n"
     "  --seed N                     seed of the random faults (default 1)\n"
     "  --checksum-error-lines L,..  line numbers that arrive garbled once\n"
     "  --checksum-error-rate P      fraction of lines that arrive garbled once (0..1)\n"
     "  --lost-ok-rate P             fraction of executed lines whose ok is never sent (0..1)\n"
     "  --busy-rate P                fraction of lines preceded by a busy period (0..1)\n"
     "  --busy-seconds S             length of a busy period (default 3)\n"
-    "  --busy-interval S            'echo:busy: processing' period (default 1)\n"
+    "  --busy-interval S            'echo:busy: processing' period while a command waits (default 1)\n"
     "  --heat-rate C                degrees per second of M109/M190 heating (default 0: at once)\n"
     "  --home-seconds S             time G28 takes (default 0.2)\n"
     "  --disconnect-at-line N       after executing line N, drop the port\n"
@@ -93,16 +98,20 @@ std::optional<PrinterOptions> parse_printer_options(int argc, char** argv) {
       {"--baud", [&](auto& n, auto& v) { o.baud = static_cast<unsigned>(parse_whole(n, v, 50, 100000000, "use a whole number of bits per second from 50 to 100000000")); }},
       {"--log", [&](auto&, auto& v) { o.log_path = v; }},
       {"--stats", [&](auto&, auto& v) { o.stats_path = v; }},
-      {"--seed", [&](auto& n, auto& v) { o.faults.seed = parse_whole(n, v, 0, UINT64_MAX, "use a whole number of at least 0"); }},
-      {"--checksum-error-lines", [&](auto& n, auto& v) { o.faults.checksum_error_lines = parse_line_list(n, v); }},
-      {"--checksum-error-rate", [&](auto& n, auto& v) { o.faults.checksum_error_rate = parse_probability(n, v); }},
-      {"--lost-ok-rate", [&](auto& n, auto& v) { o.faults.lost_ok_rate = parse_probability(n, v); }},
-      {"--busy-rate", [&](auto& n, auto& v) { o.faults.busy_rate = parse_probability(n, v); }},
-      {"--busy-seconds", [&](auto& n, auto& v) { o.busy_seconds = parse_seconds(n, v, true); }},
-      {"--busy-interval", [&](auto& n, auto& v) { o.machine.busy_interval_s = parse_seconds(n, v, false); }},
-      {"--heat-rate", [&](auto& n, auto& v) { o.machine.heat_rate_c_per_s = parse_number(n, v, 0.0, 1e6, "use degrees per second from 0 (at once) to 1000000"); }},
-      {"--home-seconds", [&](auto& n, auto& v) { o.machine.home_seconds = parse_seconds(n, v, true); }},
-      {"--disconnect-at-line", [&](auto& n, auto& v) { o.disconnect_at_line = static_cast<std::uint32_t>(parse_whole(n, v, 1, UINT32_MAX, "use a line number from 1 to 4294967295")); }},
+      {"--seed", [&](auto& n, auto& v) { o.model.faults.seed = parse_whole(n, v, 0, UINT64_MAX, "use a whole number of at least 0"); }},
+      {"--checksum-error-lines", [&](auto& n, auto& v) { o.model.faults.checksum_error_lines = parse_line_list(n, v); }},
+      {"--checksum-error-rate", [&](auto& n, auto& v) { o.model.faults.checksum_error_rate = parse_probability(n, v); }},
+      {"--lost-ok-rate", [&](auto& n, auto& v) { o.model.faults.lost_ok_rate = parse_probability(n, v); }},
+      {"--busy-rate", [&](auto& n, auto& v) { o.model.faults.busy_rate = parse_probability(n, v); }},
+      {"--busy-seconds", [&](auto& n, auto& v) { o.model.busy_seconds = parse_seconds(n, v, true); }},
+      {"--busy-interval", [&](auto& n, auto& v) { o.model.machine.busy_interval_s = parse_seconds(n, v, false); }},
+      {"--heat-rate", [&](auto& n, auto& v) { o.model.machine.heat_rate_c_per_s = parse_number(n, v, 0.0, 1e6, "use degrees per second from 0 (at once) to 1000000"); }},
+      {"--home-seconds", [&](auto& n, auto& v) { o.model.machine.home_seconds = parse_seconds(n, v, true); }},
+      {"--disconnect-at-line", [&](auto& n, auto& v) { o.model.disconnect_at_line = static_cast<std::uint32_t>(parse_whole(n, v, 1, UINT32_MAX, "use a line number from 1 to 4294967295")); }},
+      {"--time-scale", [&](auto& n, auto& v) { o.model.machine.time_scale = parse_number(n, v, 0.0, 1e6, "use a factor from 0 (moves take no time) to 1000000; 1 is real time"); }},
+      {"--rx-buffer", [&](auto& n, auto& v) { o.model.rx_buffer_bytes = parse_whole(n, v, 8, 1 << 20, "use a whole number of bytes from 8 to 1048576"); }},
+      {"--bufsize", [&](auto& n, auto& v) { o.model.command_buffer = parse_whole(n, v, 1, 1024, "use a whole number of commands from 1 to 1024"); }},
+      {"--planner-blocks", [&](auto& n, auto& v) { o.model.machine.planner_blocks = parse_whole(n, v, 1, 1024, "use a whole number of moves from 1 to 1024"); }},
       {"--reconnect-after", [&](auto& n, auto& v) { o.reconnect_after_s = parse_seconds(n, v, true); }},
   };
   for (int i = 1; i < argc; ++i) {
@@ -111,7 +120,7 @@ std::optional<PrinterOptions> parse_printer_options(int argc, char** argv) {
     if (option.rfind("__", 0) == 0 && option.find(":=") != std::string::npos) continue;
     if (option == "-h" || option == "--help") return std::nullopt;
     if (option == "--advanced-ok") {
-      o.advanced_ok = true;
+      o.model.advanced_ok = true;
       continue;
     }
     std::optional<std::string> value;

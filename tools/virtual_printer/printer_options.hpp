@@ -6,8 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "virtual_printer/fault_injector.hpp"
-#include "virtual_printer/machine.hpp"
+#include "virtual_printer/marlin_model.hpp"
 
 namespace nps::virtual_printer {
 
@@ -16,11 +15,7 @@ struct PrinterOptions {
   unsigned baud = 250000;
   std::string log_path;
   std::string stats_path;
-  bool advanced_ok = false;
-  FaultOptions faults;
-  double busy_seconds = 3.0;
-  MachineOptions machine;
-  std::optional<std::uint32_t> disconnect_at_line;
+  MarlinModelOptions model;
   double reconnect_after_s = 1.0;
 };
 

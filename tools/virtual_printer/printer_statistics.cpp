@@ -22,6 +22,10 @@ std::string PrinterStatistics::to_json(double seconds) const {
        << "  \"faults_injected\": {\"checksum_error\": " << injected_checksum_errors
        << ", \"lost_ok\": " << injected_lost_oks << ", \"busy\": " << injected_busy_periods
        << ", \"disconnect\": " << injected_disconnects << "},\n"
+       << "  \"rx_overflow_bytes\": " << rx_overflow_bytes << ",\n"
+       << "  \"rx_flushed_bytes\": " << rx_flushed_bytes << ",\n"
+       << "  \"most_queued\": " << most_queued << ",\n"
+       << "  \"most_ring_bytes\": " << most_ring_bytes << ",\n"
        << "  \"halted\": " << (halted ? "true" : "false") << ",\n"
        << "  \"seconds\": " << seconds << "\n"
        << "}\n";

@@ -18,6 +18,10 @@ struct PrinterStatistics {
   std::uint64_t injected_lost_oks = 0;
   std::uint64_t injected_busy_periods = 0;
   std::uint64_t injected_disconnects = 0;
+  std::uint64_t rx_overflow_bytes = 0;  // bytes lost because the RX ring was full
+  std::uint64_t rx_flushed_bytes = 0;   // bytes dropped by the flush after a refused line
+  std::uint64_t most_queued = 0;        // the fullest the command queue got
+  std::uint64_t most_ring_bytes = 0;    // the fullest the RX ring got
   bool halted = false;
 
   std::string to_json(double seconds) const;

@@ -1,21 +1,52 @@
-// LineSplitter and the emergency parser's test for M112.
+// ReceiveRing and the emergency parser's test for M112.
 #include "virtual_printer/serial_lines.hpp"
 
 #include <cctype>
 
 namespace nps::virtual_printer {
 
-std::vector<std::string> LineSplitter::feed(std::string_view bytes) {
-  std::vector<std::string> lines;
-  for (const char c : bytes) {
-    if (c == '\n' || c == '\r') {
-      if (!partial_.empty()) lines.push_back(std::move(partial_));
-      partial_.clear();
-    } else {
-      partial_.push_back(c);
-    }
+namespace {
+bool is_end_of_line(char c) { return c == '\n' || c == '\r'; }
+}  // namespace
+
+bool ReceiveRing::push(char byte) {
+  if (skipping_cut_line_) {
+    // Not stored, so it takes no room; the cut line ends here.
+    if (is_end_of_line(byte)) skipping_cut_line_ = false;
+    return true;
   }
-  return lines;
+  if (bytes_.size() >= capacity_) return false;
+  bytes_.push_back(byte);
+  if (is_end_of_line(byte)) ++complete_lines_;
+  return true;
+}
+
+std::optional<std::string> ReceiveRing::take_line() {
+  while (complete_lines_ > 0) {
+    std::string line;
+    while (!is_end_of_line(bytes_.front())) {
+      line.push_back(bytes_.front());
+      bytes_.pop_front();
+    }
+    bytes_.pop_front();
+    --complete_lines_;
+    if (!line.empty()) return line;
+  }
+  return std::nullopt;
+}
+
+std::size_t ReceiveRing::flush() {
+  const std::size_t dropped = bytes_.size();
+  const bool cut = !bytes_.empty() && !is_end_of_line(bytes_.back());
+  bytes_.clear();
+  complete_lines_ = 0;
+  if (cut) skipping_cut_line_ = true;
+  return dropped;
+}
+
+void ReceiveRing::drop_partial_line() {
+  while (!bytes_.empty() && !is_end_of_line(bytes_.back())) bytes_.pop_back();
+  skipping_cut_line_ = false;
 }
 
 bool is_emergency_stop(std::string_view line) {
