@@ -1,16 +1,21 @@
-// MarlinHost: line numbering, the window of lines in flight, resends, timeouts, pause and emergency stop.
+// MarlinHost: line numbering, ok accounting under Marlin's buffering, flow control, resends and timeouts.
 //
-// What the host knows for sure about the printer, and why:
-// - "Resend: m" says the printer executed every line up to m - 1 and nothing after.
-// - ADVANCED_OK's "ok N<n>" says it executed every line up to n.
-// - A plain ok that does not follow a resend request answers a line the printer executed; since it
-//   executes only n == last + 1, at least the oldest unconfirmed line is done, so each such ok
-//   confirms one more line. A lost ok makes the host count too few, never too many: it sends again,
-//   and the printer refuses what it already has. Counting too many would lose a line.
+// What the host knows about a Marlin printer, and why (Marlin's queue.cpp):
+// - The printer takes a numbered line into its command queue only if it is its last + 1, and
+//   answers it with an ok once it is executed. Taken lines execute in order, so with plain oks the
+//   k-th ok of executed lines answers line k (the host's own unnumbered commands are written alone,
+//   or answer "ok T:" as M105 does, so they never blur the count).
+// - A refused line is answered at once with "Resend: m" and an ok: lines before m are taken (their
+//   oks may still come), that ok answers the refused line, and whatever was in the printer's RX
+//   ring behind it is dropped without any answer. So after a resend request the host writes
+//   nothing until the wire is quiet, then goes on from m.
+// - A lost ok makes the plain count lag (never run ahead). An M105 written after line h answers
+//   "ok T:..." only after every line before it is executed: if no resend request came since it was
+//   written, every line up to h is then done. The host sends one now and then, and after a silence.
+// - ADVANCED_OK's "ok N<n> ... B<b>" names the executed line and the free queue slots.
 #include "nonplanar_slicer/driver/marlin_host.hpp"
 
 #include <algorithm>
-#include <cstdio>
 
 #include "nonplanar_slicer/driver/gcode_line.hpp"
 
@@ -18,15 +23,17 @@ namespace nps::driver {
 
 namespace {
 
+// Scheduling on a loaded machine delays the last bytes of a resend train beyond their wire time.
+constexpr double kSettleMarginS = 0.02;
+
 bool is_renumbering_command(const std::string& command) {
   return (command.rfind("M110", 0) == 0 || command.rfind("m110", 0) == 0) &&
          (command.size() == 4 || command[4] == ' ');
 }
 
-std::string seconds_text(double seconds) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.1f", seconds);
-  return text;
+bool is_temperature_query(const std::string& command) {
+  return (command.rfind("M105", 0) == 0 || command.rfind("m105", 0) == 0) &&
+         (command.size() == 4 || command[4] == ' ');
 }
 
 }  // namespace
@@ -47,26 +54,41 @@ const char* to_string(HostState state) {
 
 MarlinHost::MarlinHost(MarlinHostOptions options) : options_(options) {
   options_.lines_in_flight = std::max<std::size_t>(1, options_.lines_in_flight);
+  options_.printer_command_buffer = std::max<std::size_t>(1, options_.printer_command_buffer);
+  options_.printer_rx_bytes = std::max<std::size_t>(options_.max_numbered_length + 1, options_.printer_rx_bytes);
+  if (options_.link_bytes_per_second <= 0) options_.link_bytes_per_second = 25000;
+}
+
+void MarlinHost::on_connect(double now_s) {
+  if (std::find(pending_controls_.begin(), pending_controls_.end(), Control::Capabilities) == pending_controls_.end())
+    pending_controls_.push_back(Control::Capabilities);
+  last_reply_s_ = now_s;
 }
 
 void MarlinHost::start_job(double now_s) {
-  // Writes of an earlier job stay in awaiting_reply_: their oks still arrive and must not be
-  // taken for this job's.
+  // Lines of an earlier job may still be in the printer's queue: a Sync waits for them first.
+  quiet_ = highest_sent_ <= confirmed_ && controls_.empty();
+  ++epoch_;
   unfinished_.clear();
   unconfirmed_.clear();
   next_number_ = 1;
   confirmed_ = 0;
+  accepted_ = 0;
   highest_sent_ = 0;
   cursor_ = 1;
   acknowledged_job_lines_ = 0;
   job_ended_ = false;
-  renumber_to_ = 0;
+  numbering_ready_ = false;
   renumber_value_ = 0;
-  renumbering_ = false;
   printer_restarted_ = false;
   emergency_stop_pending_ = false;
-  resend_requested_ = false;
-  last_progress_s_ = now_s;
+  settle_until_s_.reset();
+  pending_controls_.erase(std::remove_if(pending_controls_.begin(), pending_controls_.end(),
+                                         [](Control c) { return c == Control::Renumber || c == Control::Sync; }),
+                          pending_controls_.end());
+  pending_controls_.push_back(Control::Renumber);
+  last_reply_s_ = now_s;
+  last_poll_s_ = now_s;
   set_state(HostState::Printing);
 }
 
@@ -83,14 +105,18 @@ std::string MarlinHost::enqueue(std::string_view raw_line, std::uint32_t job_lin
                   : check_host_command(command, options_.max_numbered_length, next_number_);
   }
   if (command.empty() || !problem.empty()) {
-    unfinished_.push_back({job_line, 0, ""});
+    unfinished_.push_back({job_line, 0, "", 0, false, false});
     if (!problem.empty()) fail(where + problem);
     finish_blank_and_confirmed_lines();
     return problem.empty() ? "" : where + problem;
   }
-  const JobLine line{job_line, next_number_++, std::move(command)};
+  JobLine line{job_line, next_number_, std::move(command)};
+  line.bytes = numbered_gcode_line(line.n, line.command).size() + 1;
+  line.long_running = is_long_running_command(line.command);
+  line.reports_temperatures = is_temperature_query(line.command);
+  ++next_number_;
   unfinished_.push_back(line);
-  unconfirmed_.push_back(line);
+  unconfirmed_.push_back(std::move(line));
   return "";
 }
 
@@ -108,23 +134,20 @@ std::string MarlinHost::take_output(double now_s) {
     return "M112\n";
   }
   if (restart_timer_) {
-    last_progress_s_ = now_s;
+    last_reply_s_ = now_s;
     restart_timer_ = false;
   }
-  if (state_ != HostState::Printing) return out;
+  if (state_ == HostState::Paused || state_ == HostState::Halted || state_ == HostState::Error) return out;
   check_reply_timeout(out, now_s);
-  if (renumber_to_) {
-    renumber_value_ = *renumber_to_;
-    renumber_to_.reset();
-    renumbering_ = true;
-    renumber_serial_ = next_serial_;
-    write_line(out, "M110 N" + std::to_string(renumber_value_), 0, false, now_s);
+  if (settle_until_s_) {
+    if (now_s < *settle_until_s_) return out;
+    // The resend train is over: go on from the first line the printer did not take.
+    settle_until_s_.reset();
+    cursor_ = std::max(accepted_, confirmed_) + 1;
   }
-  if (renumbering_) return out;  // numbered lines wait for the M110's ok
-  while (awaiting_reply_.size() < options_.lines_in_flight && cursor_ < next_number_) {
-    write_numbered(out, cursor_, now_s);
-    ++cursor_;
-  }
+  write_controls(out, now_s);
+  if (!pending_controls_.empty() || control_written_alone_outstanding()) return out;
+  if (state_ == HostState::Printing && numbering_ready_) write_lines(out, now_s);
   return out;
 }
 
@@ -135,7 +158,8 @@ void MarlinHost::on_printer_line(std::string_view line, double now_s) {
     set_state(HostState::Halted);
     unfinished_.clear();
     unconfirmed_.clear();
-    awaiting_reply_.clear();
+    controls_.clear();
+    pending_controls_.clear();
     add_event(HostEvent::Kind::Halted, std::string(line));  // the printer's own words
     return;
   }
@@ -144,13 +168,11 @@ void MarlinHost::on_printer_line(std::string_view line, double now_s) {
     on_start();
     return;
   }
-  if (reply.busy) last_progress_s_ = now_s;
-  if (reply.error && reply.error->find("Last Line") != std::string::npos) {
-    // A refusal starts while the last one still waits for its ok: that ok was lost.
-    if (resend_requested_ && !refused_write_forgotten_) forget_oldest_reply();
-    resend_requested_ = false;
-    refused_out_of_order_ = reply.error->find("Line Number is not") != std::string::npos;
+  if (reply.firmware_name || reply.capability) {
+    on_capability_line(reply);
+    return;
   }
+  if (reply.busy) last_reply_s_ = now_s;
   if (reply.error) {
     const bool garbled = reply.error->find("checksum") != std::string::npos ||
                          reply.error->find("Checksum") != std::string::npos;
@@ -161,106 +183,140 @@ void MarlinHost::on_printer_line(std::string_view line, double now_s) {
   if (reply.echo && reply.echo->rfind("Unknown command", 0) == 0) {
     add_event(HostEvent::Kind::Warning, "printer: " + *reply.echo);
   }
-  if (reply.resend_line || reply.ok) replied_since_timeout_ = true;
   if (reply.resend_line) {
-    last_progress_s_ = now_s;
-    on_resend(*reply.resend_line);
+    last_reply_s_ = now_s;
+    on_resend(*reply.resend_line, now_s);
   }
   if (reply.ok) {
-    last_progress_s_ = now_s;
-    on_ok(reply);
+    last_reply_s_ = now_s;
+    on_ok(reply, reply.temperatures.has_value());
   }
 }
 
-void MarlinHost::on_ok(const PrinterReply& reply) {
-  const bool answers_refused_line = resend_requested_;
-  resend_requested_ = false;
-  // A timeout may have given up on the refused write already; and an executed line's ADVANCED_OK
-  // does not answer the first write of a later line (that write's reply is still to come).
-  const bool answers_nothing_awaited =
-      (answers_refused_line && refused_write_forgotten_) ||
-      (!answers_refused_line && reply.ok_line && !awaiting_reply_.empty() && awaiting_reply_.front().first &&
-       awaiting_reply_.front().n > *reply.ok_line);
-  const std::optional<Write> answered = answers_nothing_awaited ? std::nullopt : forget_oldest_reply();
-  if (renumbering_) {
-    if (answered && answered->serial >= renumber_serial_) {
-      renumbering_ = false;
-      cursor_ = confirmed_ + 1;
-    }
+void MarlinHost::on_ok(const PrinterReply& reply, bool has_temperatures) {
+  if (reply.ok_line || reply.ok_queue_free) advanced_ok_seen_ = true;
+  const bool poll_outstanding = !controls_.empty() && (controls_.front().kind == Control::Poll ||
+                                                       controls_.front().kind == Control::Sync);
+  if (has_temperatures && poll_outstanding && !job_m105_in_flight()) {
+    const ControlWrite answered = controls_.front();
+    controls_.pop_front();
+    on_control_answered(answered);
     return;
   }
-  if (answers_refused_line || !job_active()) return;
+  if (!has_temperatures && refusal_oks_due_ > 0) {
+    --refusal_oks_due_;  // answers a refused line: nothing was executed
+    return;
+  }
+  if (!controls_.empty() && controls_.front().kind != Control::Poll && controls_.front().kind != Control::Sync) {
+    // Written alone, so this ok is its answer. Its B shows the queue with only it in: BUFSIZE - 1 free.
+    if (reply.ok_queue_free) printer_buffer_ = *reply.ok_queue_free + 1;
+    const ControlWrite answered = controls_.front();
+    controls_.pop_front();
+    on_control_answered(answered);
+    return;
+  }
+  // An "ok T:" that no poll and no M105 of the job can explain answers nothing of ours.
+  if (!numbering_ready_ || !job_active() || (has_temperatures && !job_m105_in_flight())) return;
   if (reply.ok_line) {
-    forget_replies_of_executed_lines(*reply.ok_line);
-    confirm_up_to(std::min(*reply.ok_line, highest_sent_));
+    const std::uint32_t n = *reply.ok_line;
+    if (n == 0 || n > highest_sent_) return;  // an earlier numbering's
+    accepted_ = std::max(accepted_, n);
+    // The lines still queued behind n are taken: their bytes have left the RX ring.
+    if (reply.ok_queue_free && printer_buffer_ > *reply.ok_queue_free && controls_.empty()) {
+      const std::uint32_t queued = static_cast<std::uint32_t>(printer_buffer_ - *reply.ok_queue_free - 1);
+      accepted_ = std::max(accepted_, std::min(highest_sent_, n + queued));
+    }
+    confirm_up_to(n);
   } else if (confirmed_ < highest_sent_) {
     confirm_up_to(confirmed_ + 1);
   }
 }
 
-std::optional<MarlinHost::Write> MarlinHost::forget_oldest_reply() {
-  if (awaiting_reply_.empty()) return std::nullopt;
-  const Write oldest = awaiting_reply_.front();
-  awaiting_reply_.pop_front();
-  return oldest;
+void MarlinHost::on_control_answered(const ControlWrite& control) {
+  const bool this_job = control.epoch == epoch_ && numbering_ready_ && job_active();
+  switch (control.kind) {
+    case Control::Sync:
+      quiet_ = true;
+      if (this_job) confirm_up_to(control.accepted_before);
+      break;
+    case Control::Poll:
+      if (this_job) {
+        const std::uint32_t done =
+            control.trusted ? std::max(control.written_before, control.accepted_before) : control.accepted_before;
+        accepted_ = std::max(accepted_, std::min(done, highest_sent_));
+        confirm_up_to(std::min(done, highest_sent_));
+      }
+      break;
+    case Control::Capabilities: {
+      capabilities_.answered = true;
+      if (capabilities_reported_) break;
+      capabilities_reported_ = true;
+      auto flag = [](const std::optional<bool>& value) { return !value ? "not reported" : *value ? "on" : "off"; };
+      std::string text = "printer: firmware '" + (capabilities_.firmware_name.empty() ? std::string("unknown")
+                                                                                       : capabilities_.firmware_name) +
+                         "', ADVANCED_OK " + flag(capabilities_.advanced_ok) + ", EMERGENCY_PARSER " +
+                         flag(capabilities_.emergency_parser) + "; sending at most " + std::to_string(window()) +
+                         " lines and " + std::to_string(options_.printer_rx_bytes) + " bytes ahead";
+      if (capabilities_.emergency_parser == false)
+        text += " (without EMERGENCY_PARSER an M112 waits behind the queued lines)";
+      add_event(HostEvent::Kind::Info, text);
+      break;
+    }
+    case Control::Renumber:
+      if (control.epoch != epoch_) break;
+      numbering_ready_ = true;
+      accepted_ = confirmed_ = renumber_value_;
+      cursor_ = confirmed_ + 1;
+      finish_blank_and_confirmed_lines();
+      break;
+  }
 }
 
-// Once the printer says it executed every line up to 'n', the replies to the first writes of those
-// lines have come or were lost: they can no longer be awaited. (A line written again may still
-// draw a refusal, so those writes stay.)
-void MarlinHost::forget_replies_of_executed_lines(std::uint32_t n) {
-  awaiting_reply_.erase(
-      std::remove_if(awaiting_reply_.begin(), awaiting_reply_.end(),
-                     [n](const Write& write) { return write.first && write.n != 0 && write.n <= n; }),
-      awaiting_reply_.end());
-}
-
-void MarlinHost::on_resend(std::uint32_t wanted) {
-  // A second request before an ok: the last refusal's ok was lost.
-  if (resend_requested_ && !refused_write_forgotten_) forget_oldest_reply();
-  resend_requested_ = true;
-  refused_write_forgotten_ = false;
-  const bool out_of_order = refused_out_of_order_;
-  refused_out_of_order_ = false;
-  // While renumbering, the request is about a line written before the M110.
-  if (renumbering_ || wanted == 0 || !job_active()) return;
-  const std::uint32_t executed = wanted - 1;
-  if (executed > highest_sent_) {
+void MarlinHost::on_resend(std::uint32_t wanted, double now_s) {
+  ++refusal_oks_due_;
+  // The request may have flushed a poll from the printer's ring, or the lines before it.
+  for (ControlWrite& control : controls_) control.trusted = false;
+  if (!numbering_ready_ || exclusive_control_outstanding() || !job_active() || wanted == 0) return;
+  const bool sync_outstanding = std::any_of(controls_.begin(), controls_.end(),
+                                            [](const ControlWrite& c) { return c.kind == Control::Sync; });
+  if (sync_outstanding) return;
+  const std::uint32_t taken = wanted - 1;
+  if (taken > highest_sent_) {
     fail("the printer asks for line " + std::to_string(wanted) + " but the host sent lines up to " +
          std::to_string(highest_sent_) + " only: the printer's line numbers do not follow this job's");
     return;
   }
-  if (executed < confirmed_) {
+  if (taken < confirmed_) {
     fail("the printer asks for line " + std::to_string(wanted) + " although it confirmed lines up to " +
          std::to_string(confirmed_) + ": it lost lines it had executed; the print cannot continue here");
     return;
   }
-  confirm_up_to(executed);
-  forget_replies_of_executed_lines(executed);
-  if (cursor_ == wanted) return;  // already the next line to write
-  // The request answers the oldest write awaiting a reply. If 'wanted' was written after it, the
-  // printer reads it soon: after one garbled line every line in flight behind it draws the same
-  // request, and rewinding for each would send the same lines again and again.
-  // When the printer says the refused line was out of order, the refused write did not carry
-  // 'wanted', so any write of it still awaited is on its way.
-  const auto first_after_refused =
-      awaiting_reply_.begin() + (awaiting_reply_.empty() || out_of_order ? 0 : 1);
-  const bool wanted_on_its_way = std::any_of(first_after_refused, awaiting_reply_.end(),
-                                             [wanted](const Write& write) { return write.n == wanted; });
-  if (!wanted_on_its_way) cursor_ = wanted;
+  accepted_ = std::max(accepted_, taken);
+  // Lines written after the refused one are on the wire still, and each may draw a refusal of its
+  // own: wait until they have all arrived (at most an RX ring's worth) before writing again.
+  const double settle_s = 2.0 * static_cast<double>(options_.printer_rx_bytes) / options_.link_bytes_per_second +
+                          kSettleMarginS;
+  settle_until_s_ = std::max(settle_until_s_.value_or(0.0), now_s + settle_s);
 }
 
 void MarlinHost::on_start() {
   // A printer that starts up before the job's numbered lines go out loses nothing.
-  if (highest_sent_ == 0 || !job_active()) return;
+  if (highest_sent_ == 0 || !numbering_ready_ || !job_active()) return;
   printer_restarted_ = true;
-  awaiting_reply_.clear();
-  resend_requested_ = false;
-  renumbering_ = false;
+  controls_.clear();
+  refusal_oks_due_ = 0;
+  settle_until_s_.reset();
+  quiet_ = true;  // its queue is empty now
   set_state(HostState::Paused);
   add_event(HostEvent::Kind::PrinterRestarted,
             "the printer restarted (it sent 'start') with line " + std::to_string(confirmed_ + 1) +
                 " of the job unconfirmed: it lost its position and heaters, so the print is paused");
+}
+
+void MarlinHost::on_capability_line(const PrinterReply& reply) {
+  if (reply.firmware_name) capabilities_.firmware_name = *reply.firmware_name;
+  if (reply.capability == "ADVANCED_OK") capabilities_.advanced_ok = reply.capability_enabled;
+  if (reply.capability == "EMERGENCY_PARSER") capabilities_.emergency_parser = reply.capability_enabled;
 }
 
 void MarlinHost::on_temperatures(const Temperatures& report, double now_s) {
@@ -277,8 +333,9 @@ void MarlinHost::on_temperatures(const Temperatures& report, double now_s) {
     temperatures_.bed_target = report.bed_target;
     temperatures_.has_bed_target = true;
   }
-  // While M109 or M190 waits, the reports are Marlin's sign of life.
-  if (long_command_in_flight()) last_progress_s_ = now_s;
+  // While M109 or M190 waits, the reports are Marlin's sign of life (an M155 report is not: it comes
+  // whatever happens to the oks).
+  if (long_command_in_flight()) last_reply_s_ = now_s;
   add_event(HostEvent::Kind::Temperatures, "");
 }
 
@@ -286,84 +343,23 @@ void MarlinHost::confirm_up_to(std::uint32_t n) {
   if (n <= confirmed_) return;
   while (!unconfirmed_.empty() && unconfirmed_.front().n <= n) unconfirmed_.pop_front();
   confirmed_ = n;
+  accepted_ = std::max(accepted_, n);
   cursor_ = std::max(cursor_, n + 1);
   finish_blank_and_confirmed_lines();
 }
 
 void MarlinHost::finish_blank_and_confirmed_lines() {
-  while (!unfinished_.empty() && unfinished_.front().n <= confirmed_) {
+  while (!unfinished_.empty() && unfinished_.front().n <= confirmed_ && (numbering_ready_ || unfinished_.front().n == 0)) {
     JobLine& line = unfinished_.front();
     if (line.n != 0) add_event(HostEvent::Kind::Acknowledged, std::move(line.command), line.job_line);
     ++acknowledged_job_lines_;
     unfinished_.pop_front();
   }
-  if (job_ended_ && unfinished_.empty() && state_ == HostState::Printing && !renumbering_) {
+  if (job_ended_ && unfinished_.empty() && state_ == HostState::Printing && numbering_ready_) {
     state_ = HostState::Done;
     add_event(HostEvent::Kind::Done,
               "all " + std::to_string(acknowledged_job_lines_) + " job lines are acknowledged");
   }
-}
-
-void MarlinHost::check_reply_timeout(std::string& out, double now_s) {
-  const bool waiting = !awaiting_reply_.empty() || renumbering_ || confirmed_ < highest_sent_;
-  if (!waiting) return;
-  const double limit = long_command_in_flight() ? options_.long_command_timeout_s : options_.reply_timeout_s;
-  if (now_s - last_progress_s_ < limit) return;
-  // The printer may only be slow, so the writes awaiting a reply stay: should their oks come late,
-  // they must not be taken for newer lines'. Those written before an earlier timeout with no reply
-  // at all since then are lost. (The resend-request mark stays too: the ok it waits for must not
-  // confirm anything.)
-  if (!replied_since_timeout_) {
-    refused_write_forgotten_ = resend_requested_;
-    const std::uint64_t lost_before = timeout_serial_;
-    awaiting_reply_.erase(
-        std::remove_if(awaiting_reply_.begin(), awaiting_reply_.end(),
-                       [lost_before](const Write& write) { return write.serial < lost_before; }),
-        awaiting_reply_.end());
-  }
-  timeout_serial_ = next_serial_;
-  replied_since_timeout_ = false;
-  last_progress_s_ = now_s;
-  if (renumbering_) {
-    // Any M110's ok will do now; older writes could keep the count behind for ever.
-    awaiting_reply_.clear();
-    renumbering_ = false;
-    renumber_to_ = renumber_value_;
-    add_event(HostEvent::Kind::Warning, "no reply from the printer for " + seconds_text(limit) +
-                                            " s: sending M110 N" + std::to_string(renumber_value_) +
-                                            " again");
-    return;
-  }
-  if (confirmed_ >= highest_sent_) {
-    awaiting_reply_.clear();  // every line is confirmed: what is awaited are lost oks
-    return;
-  }
-  add_event(HostEvent::Kind::Warning, "no reply from the printer for " + seconds_text(limit) +
-                                          " s: sending line " + std::to_string(confirmed_ + 1) + " again");
-  // The printer refuses the line if it has it, and its resend request then says where it is (and
-  // so which oks were lost). This one line may go beyond the window.
-  if (cursor_ > confirmed_ + 1) write_numbered(out, confirmed_ + 1, now_s);
-}
-
-void MarlinHost::write_line(std::string& out, const std::string& text, std::uint32_t n, bool long_running,
-                            double now_s) {
-  out += text;
-  out += '\n';
-  awaiting_reply_.push_back({next_serial_++, n, long_running, n > highest_sent_});
-  last_progress_s_ = now_s;
-}
-
-void MarlinHost::write_numbered(std::string& out, std::uint32_t n, double now_s) {
-  const JobLine& line = unconfirmed_.at(n - confirmed_ - 1);
-  write_line(out, numbered_gcode_line(n, line.command), n, is_long_running_command(line.command), now_s);
-  highest_sent_ = std::max(highest_sent_, n);
-}
-
-bool MarlinHost::long_command_in_flight() const {
-  const bool oldest_is_long = !unconfirmed_.empty() && unconfirmed_.front().n <= highest_sent_ &&
-                              is_long_running_command(unconfirmed_.front().command);
-  return oldest_is_long || std::any_of(awaiting_reply_.begin(), awaiting_reply_.end(),
-                                       [](const Write& write) { return write.long_running; });
 }
 
 void MarlinHost::pause() {
@@ -377,8 +373,11 @@ void MarlinHost::resume() {
   if (printer_restarted_) {
     // The user chose to go on: tell the printer which line it is at, then continue from there.
     printer_restarted_ = false;
-    renumber_to_ = confirmed_;
+    numbering_ready_ = false;
+    renumber_value_ = confirmed_;
+    accepted_ = confirmed_;
     cursor_ = confirmed_ + 1;
+    pending_controls_.push_back(Control::Renumber);
   }
   finish_blank_and_confirmed_lines();
 }
@@ -387,8 +386,8 @@ void MarlinHost::cancel() {
   if (!job_active()) return;
   unfinished_.clear();
   unconfirmed_.clear();
-  renumber_to_.reset();
-  renumbering_ = false;
+  pending_controls_.erase(std::remove(pending_controls_.begin(), pending_controls_.end(), Control::Renumber),
+                          pending_controls_.end());
   job_ended_ = true;
   set_state(HostState::Cancelled);
 }
@@ -397,8 +396,7 @@ void MarlinHost::emergency_stop() {
   emergency_stop_pending_ = true;
   unfinished_.clear();
   unconfirmed_.clear();
-  renumber_to_.reset();
-  renumbering_ = false;
+  pending_controls_.clear();
   job_ended_ = true;
   set_state(HostState::Halted);
 }
@@ -407,23 +405,25 @@ void MarlinHost::on_disconnect(double now_s) {
   if (state_ == HostState::Disconnected) return;
   state_before_disconnect_ = state_;
   state_ = HostState::Disconnected;
-  // Replies to what was written cannot come any more.
-  awaiting_reply_.clear();
-  resend_requested_ = false;
-  last_progress_s_ = now_s;
+  // Replies to what was written cannot come any more; the host's own commands go out again.
+  for (auto control = controls_.rbegin(); control != controls_.rend(); ++control) {
+    if (control->kind == Control::Capabilities || control->kind == Control::Renumber)
+      pending_controls_.push_front(control->kind);
+  }
+  controls_.clear();
+  refusal_oks_due_ = 0;
+  settle_until_s_.reset();
+  quiet_ = false;  // the printer may still be executing what it took
+  last_reply_s_ = now_s;
 }
 
 void MarlinHost::on_reconnect(double now_s) {
   if (state_ != HostState::Disconnected) return;
   state_ = state_before_disconnect_;
-  // The printer may have executed some of the lines in flight: it refuses those, and its resend
-  // request says where to go on.
-  cursor_ = confirmed_ + 1;
-  if (renumbering_) {
-    renumbering_ = false;
-    renumber_to_ = renumber_value_;
-  }
-  last_progress_s_ = now_s;
+  // The printer goes on from where its queue is: lines it took before the link dropped are
+  // refused if sent again, and its resend request says where to go on.
+  cursor_ = std::max(accepted_, confirmed_) + 1;
+  on_connect(now_s);
 }
 
 std::vector<HostEvent> MarlinHost::take_events() {

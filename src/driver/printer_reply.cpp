@@ -121,6 +121,11 @@ void parse_ok(std::string_view rest, PrinterReply& reply) {
   if (!words.empty() && words.front().size() > 1 && words.front().front() == 'N') {
     reply.ok_line = parse_line_number(words.front());
   }
+  for (const std::string_view word : words) {
+    if (word.size() > 1 && word.front() == 'B' && word[1] != ':' && word[1] != '@') {
+      reply.ok_queue_free = parse_line_number(word.substr(1));
+    }
+  }
   reply.temperatures = parse_temperatures(rest);
 }
 
@@ -140,6 +145,24 @@ PrinterReply parse_printer_reply(std::string_view raw) {
   if (contains_no_case(line, "printer halted") || contains_no_case(line, "kill() called") ||
       contains_no_case(line, "printer stopped due to errors")) {
     reply.halted = true;
+    return reply;
+  }
+  if (starts_with_no_case(line, "FIRMWARE_NAME:")) {
+    // The name runs up to the next field ("SOURCE_CODE_URL:", "PROTOCOL_VERSION:", ...).
+    std::string_view name = trim_space(line.substr(14));
+    for (const std::string_view field : {" SOURCE_CODE_URL:", " PROTOCOL_VERSION:", " MACHINE_TYPE:"}) {
+      name = name.substr(0, name.find(field));
+    }
+    reply.firmware_name = std::string(trim_space(name));
+    return reply;
+  }
+  if (starts_with_no_case(line, "Cap:")) {
+    const std::string_view rest = line.substr(4);
+    const auto colon = rest.rfind(':');
+    if (colon != std::string_view::npos) {
+      reply.capability = std::string(trim_space(rest.substr(0, colon)));
+      reply.capability_enabled = trim_space(rest.substr(colon + 1)) == "1";
+    }
     return reply;
   }
   if (starts_with_no_case(line, "error:")) {

@@ -86,6 +86,7 @@ PrinterDriverOptions ReadPrinterDriverOptions(const ros::NodeHandle& private_nh)
   options.host.lines_in_flight = static_cast<std::size_t>(ReadNumber(
       private_nh, "lines_in_flight", static_cast<double>(options.host.lines_in_flight), 1, true));
   options.host.reply_timeout_s = ReadNumber(private_nh, "reply_timeout", options.host.reply_timeout_s, 0.01, false);
+  options.host.link_bytes_per_second = options.baud / 10.0;  // 8N1: ten bits a byte
   options.buffer_chunks = static_cast<std::size_t>(
       ReadNumber(private_nh, "buffer_chunks", static_cast<double>(options.buffer_chunks), 1, true));
   options.reconnect_interval_s =
@@ -307,6 +308,7 @@ bool PrinterDriverNode::EnsurePortOpen(double now_s) {
     ReportWarning("port '" + options_.port + "' is open again; printing goes on from the first line the printer "
                   "had not acknowledged");
   } else {
+    host_.on_connect(now_s);  // asks M115 what the firmware can do
     ROS_INFO("printer_driver_node: port '%s' open at %u baud", options_.port.c_str(), options_.baud);
   }
   return true;
@@ -397,6 +399,7 @@ void PrinterDriverNode::HandleHostEvents() {
   for (const driver::HostEvent& event : host_.take_events()) {
     switch (event.kind) {
       case driver::HostEvent::Kind::Warning: ReportWarning(event.text); break;
+      case driver::HostEvent::Kind::Info: ROS_INFO("printer_driver_node: %s", event.text.c_str()); break;
       case driver::HostEvent::Kind::Error: ReportError(event.text); break;
       case driver::HostEvent::Kind::Halted: ReportError("the printer halted: " + event.text); break;
       case driver::HostEvent::Kind::PrinterRestarted: ReportWarning("the printer restarted: " + event.text); break;

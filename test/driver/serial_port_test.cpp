@@ -254,10 +254,13 @@ PrintOutcome print_through_port(MarlinHost& host, const std::string& link,
   return outcome;
 }
 
-std::vector<std::string> file_lines(const std::string& path) {
+// The printer's log without the host's own commands (M110 numbering, M105 polls, M115).
+std::vector<std::string> job_lines_of_log(const std::string& path) {
   std::vector<std::string> lines;
   std::ifstream in(path);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  for (std::string line; std::getline(in, line);) {
+    if (line != "M105" && line != "M115" && line.rfind("M110", 0) != 0) lines.push_back(line);
+  }
   return lines;
 }
 
@@ -267,7 +270,7 @@ TEST(SerialPort, HostAndPortPrintEveryLineOnceThroughTheVirtualPrinterDespiteFau
     job.push_back("G1 X" + std::to_string(i % 97) + " Y" + std::to_string(i % 89) + " E" + std::to_string(i) +
                   " ; move " + std::to_string(i));
   }
-  std::vector<std::string> expected = {"M110 N0"};
+  std::vector<std::string> expected;
   for (const std::string& line : job) {
     if (!strip_gcode_comment(line).empty()) expected.push_back(strip_gcode_comment(line));
   }
@@ -294,7 +297,9 @@ TEST(SerialPort, HostAndPortPrintEveryLineOnceThroughTheVirtualPrinterDespiteFau
                                           "--disconnect-at-line",
                                           "300",
                                           "--reconnect-after",
-                                          "0.5"};
+                                          "0.5",
+                                          "--time-scale",
+                                          "0.01"};
     if (advanced) arguments.push_back("--advanced-ok");
     VirtualPrinterProcess printer(arguments);
     ASSERT_EQ(printer.ready_line(), "ready " + link + "\n");
@@ -305,7 +310,7 @@ TEST(SerialPort, HostAndPortPrintEveryLineOnceThroughTheVirtualPrinterDespiteFau
     EXPECT_EQ(outcome.state, HostState::Done) << to_string(outcome.state);
     EXPECT_EQ(outcome.disconnections, 1);
     printer.stop();
-    EXPECT_EQ(file_lines(log), expected) << "the printer must execute every command once, in order";
+    EXPECT_EQ(job_lines_of_log(log), expected) << "the printer must execute every command once, in order";
     std::remove(log.c_str());
   }
 }
