@@ -58,11 +58,12 @@ def read_lines(path):
 
 
 def printer_commands(log_path):
-    """What the printer executed, without the driver's own M110 renumbering lines."""
+    """What the printer executed, without the driver's own lines: M110 renumbering, M105 polls
+    (which heal lost oks) and M115 (the capability query)."""
     if not os.path.exists(log_path):
         return []
     with open(log_path, encoding="utf-8", errors="replace") as f:
-        return [line.rstrip("\n") for line in f if not re.match(r"M110( |$)", line)]
+        return [line.rstrip("\n") for line in f if not re.match(r"(M110|M105|M115)( |$)", line)]
 
 
 def numbered_line(n, command):
@@ -122,6 +123,7 @@ class StatusWatcher:
         self.last = None
         self.states = []
         self.messages = []
+        self.heating = []  # (hotend, target) of statuses while the hotend was below its target
         rospy.Subscriber(namespace + "/printer/status", PrinterStatus, self.on_status, queue_size=1000)
 
     def on_status(self, status):
@@ -131,6 +133,9 @@ class StatusWatcher:
                 self.states.append((status.job_id, status.state))
             if status.message and (not self.messages or self.messages[-1] != status.message):
                 self.messages.append(status.message)
+            if status.state == "printing" and status.hotend_target > 0 and \
+                    status.hotend_temperature < status.hotend_target - 5:
+                self.heating.append((status.hotend_temperature, status.hotend_target))
 
     def latest(self):
         with self.lock:
@@ -165,8 +170,10 @@ class PrinterTestCase(unittest.TestCase):
         cls.baud = int(rospy.get_param("~baud"))
         cls.log_path = os.path.join(cls.tmp, "printer.log")
         cls.stats_path = os.path.join(cls.tmp, "printer_stats.json")
-        cls.printer = VirtualPrinter(cls.port, cls.baud, cls.log_path, cls.stats_path,
-                                     shlex.split(rospy.get_param("~printer_args", "")))
+        printer_args = shlex.split(rospy.get_param("~printer_args", ""))
+        if rospy.get_param("~ok_mode", "plain") == "advanced":
+            printer_args.append("--advanced-ok")
+        cls.printer = VirtualPrinter(cls.port, cls.baud, cls.log_path, cls.stats_path, printer_args)
         cls.status = StatusWatcher()
         cls.chunk_pub = rospy.Publisher("/printer/gcode", GcodeChunk, queue_size=100)
         for name in ("pause", "resume", "cancel", "emergency_stop"):
@@ -324,9 +331,14 @@ class FaultyLinkTest(PrinterTestCase):
         path = self.sliced_job()
         lines = read_lines(path)
         start = self.log_length()
-        rc, output = self.finish_stream(self.start_stream(path, "faulty"), 200)
+        began = time.monotonic()
+        rc, output = self.finish_stream(self.start_stream(path, "faulty"), 360)
         self.assertEqual(rc, 0, output)
+        rospy.loginfo("printer_faults (%s oks, %d lines in flight): %d lines in %.1f s",
+                      rospy.get_param("~ok_mode", "plain"), rospy.get_param("/printer_driver/lines_in_flight"),
+                      len(lines), time.monotonic() - began)
         self.assert_printed_exactly(lines, start)
+        self.assertTrue(self.status.heating, "the status never showed the hotend heating up")
         states = self.status.states_of("faulty")
         self.assertIn("connecting", states, "the disconnect should show on the status: %s" % states)
         after = states[states.index("connecting") + 1:]
@@ -339,6 +351,8 @@ class FaultyLinkTest(PrinterTestCase):
         for kind in ("checksum_error", "lost_ok", "busy", "disconnect"):
             count = re.search(r'"%s": *(\d+)' % kind, stats)
             self.assertTrue(count and int(count.group(1)) > 0, "no %s fault injected: %s" % (kind, stats))
+        # The driver never sent more than the printer holds: no byte was lost to a full RX ring.
+        self.assertIn('"rx_overflow_bytes": 0,', stats)
 
 
 class ControlTest(PrinterTestCase):

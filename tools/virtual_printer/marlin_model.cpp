@@ -125,6 +125,11 @@ bool MarlinModel::start_front(double now_s) {
   const std::string& command = front.line.command;
   if (!command.empty()) executed_(command);
   ++statistics_.lines_executed;
+  if (front.line.number && !front.line.sets_numbering) {
+    // The span a host needs for its job: from its first numbered line to its last.
+    if (statistics_.numbered_lines_executed++ == 0) statistics_.first_numbered_s = now_s;
+    statistics_.last_numbered_s = now_s;
+  }
   std::vector<std::string> lines;
   if (command_word(command) == "M115") {
     send_firmware_info();

@@ -26,6 +26,9 @@ std::string PrinterStatistics::to_json(double seconds) const {
        << "  \"rx_flushed_bytes\": " << rx_flushed_bytes << ",\n"
        << "  \"most_queued\": " << most_queued << ",\n"
        << "  \"most_ring_bytes\": " << most_ring_bytes << ",\n"
+       << "  \"numbered_lines_executed\": " << numbered_lines_executed << ",\n"
+       << "  \"numbered_lines_seconds\": " << (numbered_lines_executed > 0 ? last_numbered_s - first_numbered_s : 0.0)
+       << ",\n"
        << "  \"halted\": " << (halted ? "true" : "false") << ",\n"
        << "  \"seconds\": " << seconds << "\n"
        << "}\n";

@@ -22,6 +22,9 @@ struct PrinterStatistics {
   std::uint64_t rx_flushed_bytes = 0;   // bytes dropped by the flush after a refused line
   std::uint64_t most_queued = 0;        // the fullest the command queue got
   std::uint64_t most_ring_bytes = 0;    // the fullest the RX ring got
+  std::uint64_t numbered_lines_executed = 0;  // job lines (numbered, M110 aside)
+  double first_numbered_s = -1;  // when the first and the last of them started executing (monotonic)
+  double last_numbered_s = -1;
   bool halted = false;
 
   std::string to_json(double seconds) const;
