@@ -85,9 +85,10 @@ void MarlinHost::write_numbered(std::string& out, std::uint32_t n) {
 void MarlinHost::write_lines(std::string& out, double now_s) {
   if (numbered_in_flight() == 0 && controls_.empty()) last_reply_s_ = now_s;
   const std::size_t buffer = advanced_ok() && printer_buffer_ > 0 ? printer_buffer_ : options_.printer_command_buffer;
-  // Plain oks: now and then an M105, so a lost ok costs a few seconds' window at most. It may go
-  // beyond lines_in_flight, never beyond the printer's queue or RX ring.
-  const bool poll_due = !advanced_ok() && controls_.empty() && numbered_in_flight() > 0 &&
+  // Now and then an M105, so a lost plain ok costs half a reply timeout's window at most (and a lost
+  // ADVANCED_OK that no later ok covers, with one line in flight, no more). It may go beyond
+  // lines_in_flight, never beyond the printer's queue or RX ring.
+  const bool poll_due = controls_.empty() && numbered_in_flight() > 0 &&
                         now_s - last_poll_s_ >= options_.reply_timeout_s / 2 && !job_m105_in_flight();
   if (poll_due && numbered_in_flight() + 1 <= buffer && unread_bytes() + kPollBytes <= options_.printer_rx_bytes) {
     write_poll(out, true);

@@ -75,7 +75,8 @@ class SliceToPrinterTest(unittest.TestCase):
         self.assertEqual(state, "done", "the driver's last status of %s: %s" % (job, state))
         expected = gcode_commands(response.gcode_path)
         with open(rospy.get_param("~log")) as f:
-            executed = [l.rstrip("\n") for l in f if not re.match(r"M110( |$)", l)]
+            # Without the driver's own lines: M110 numbering, M105 polls, the M115 query.
+            executed = [l.rstrip("\n") for l in f if not re.match(r"(M110|M105|M115)( |$)", l)]
         self.assertEqual(len(executed), len(expected), "the printer executed %d commands of %d"
                          % (len(executed), len(expected)))
         self.assertEqual(executed, expected)
