@@ -10,8 +10,8 @@ namespace {
 // Burst after an idle spell: 4 ms of the link, at least a short line.
 constexpr double kBurstSeconds = 0.004;
 constexpr double kMinBurstBytes = 16;
-// Under saturation, read every 2 ms of the link (at least a byte).
-constexpr double kChunkSeconds = 0.002;
+// Under saturation, read every half millisecond of the link (at least a byte).
+constexpr double kChunkSeconds = 0.0005;
 }  // namespace
 
 BytePacer::BytePacer(unsigned baud, double now_s)
@@ -21,7 +21,14 @@ BytePacer::BytePacer(unsigned baud, double now_s)
       tokens_(capacity_bytes_),
       last_refill_s_(now_s) {}
 
+void BytePacer::wake(double now_s) {
+  idle_ = false;
+  tokens_ = 0;
+  last_refill_s_ = now_s;
+}
+
 void BytePacer::refill(double now_s) {
+  if (idle_) return;
   if (now_s > last_refill_s_) {
     tokens_ = std::min(capacity_bytes_, tokens_ + (now_s - last_refill_s_) * bytes_per_second_);
     last_refill_s_ = now_s;

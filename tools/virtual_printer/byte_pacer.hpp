@@ -5,9 +5,10 @@
 
 namespace nps::virtual_printer {
 
-// A token bucket filled at baud/10 bytes per second (8N1: ten bits a byte). Its small capacity is
-// the only burst allowed after a quiet spell, so over any window the rate stays at baud/10 plus a
-// few milliseconds' worth; under a steady stream it reads exactly at the link's rate.
+// A token bucket filled at baud/10 bytes per second (8N1: ten bits a byte) while bytes are on the
+// wire. Once the host's bytes are all read the wire is idle and the bucket empties: a line written
+// after a quiet spell takes its full wire time again, as on a UART (a host that waits for each ok
+// must not get its next line for free).
 class BytePacer {
  public:
   BytePacer(unsigned baud, double now_s);
@@ -18,6 +19,11 @@ class BytePacer {
   // When it is worth reading again after the allowance ran out: once a useful chunk has built up,
   // so a saturated link is read in chunks rather than byte by byte.
   double next_read_s() const;
+  // Everything written so far is read: the wire is idle until wake().
+  void go_idle() { idle_ = true; }
+  // The host wrote again at 'now_s': its first byte starts on the wire now.
+  void wake(double now_s);
+  bool idle() const { return idle_; }
   double bytes_per_second() const { return bytes_per_second_; }
 
  private:
@@ -28,6 +34,7 @@ class BytePacer {
   double chunk_bytes_;
   double tokens_;
   double last_refill_s_;
+  bool idle_ = false;
 };
 
 }  // namespace nps::virtual_printer

@@ -138,6 +138,9 @@ bool MarlinModel::start_front(double now_s) {
     ok_extra_ = machine_.start(command, now_s, lines);
   }
   for (std::string& line : lines) send(std::move(line));
+  // Nothing else runs meanwhile: Marlin's main loop is busy with this command.
+  if (!machine_.running() && options_.command_seconds > 0 && !command.empty())
+    machine_.stall(options_.command_seconds, now_s);
   running_ = machine_.running();
   return !running_;
 }

@@ -23,7 +23,9 @@ struct MarlinModelOptions {
   std::size_t command_buffer = 4;     // BUFSIZE: queued commands, the one executing included
   bool advanced_ok = false;           // "ok N<n> P<planner free> B<queue free>" instead of "ok"
   FaultOptions faults;
-  double busy_seconds = 3.0;  // length of an injected busy period
+  double busy_seconds = 3.0;     // length of an injected busy period
+  double command_seconds = 0.0;  // the firmware's own time per command before its ok (parsing,
+                                 // planning: about a millisecond for a move on an 8-bit board)
   MachineOptions machine;
   std::optional<std::uint32_t> disconnect_at_line;  // the link drops as this line finishes (once)
 };

@@ -24,6 +24,8 @@ const char* kUsage =
     "  --advanced-ok                answer 'ok N<line> P<planner> B<buffer>' instead of 'ok'\n"
     "  --time-scale X               a move takes length / feed rate x X seconds (default 1: real\n"
     "                               time; 0: at once)\n"
+    "  --command-seconds S          the firmware's time per command before its ok (parsing and\n"
+    "                               planning; about 0.001 for a move on an 8-bit board; default 0)\n"
     "  --rx-buffer N                bytes of the RX ring; more are lost (default 128)\n"
     "  --bufsize N                  commands the queue holds, the executing one included (default 4)\n"
     "  --planner-blocks N           moves the planner holds (default 16)\n"
@@ -109,6 +111,7 @@ std::optional<PrinterOptions> parse_printer_options(int argc, char** argv) {
       {"--home-seconds", [&](auto& n, auto& v) { o.model.machine.home_seconds = parse_seconds(n, v, true); }},
       {"--disconnect-at-line", [&](auto& n, auto& v) { o.model.disconnect_at_line = static_cast<std::uint32_t>(parse_whole(n, v, 1, UINT32_MAX, "use a line number from 1 to 4294967295")); }},
       {"--time-scale", [&](auto& n, auto& v) { o.model.machine.time_scale = parse_number(n, v, 0.0, 1e6, "use a factor from 0 (moves take no time) to 1000000; 1 is real time"); }},
+      {"--command-seconds", [&](auto& n, auto& v) { o.model.command_seconds = parse_seconds(n, v, true); }},
       {"--rx-buffer", [&](auto& n, auto& v) { o.model.rx_buffer_bytes = parse_whole(n, v, 8, 1 << 20, "use a whole number of bytes from 8 to 1048576"); }},
       {"--bufsize", [&](auto& n, auto& v) { o.model.command_buffer = parse_whole(n, v, 1, 1024, "use a whole number of commands from 1 to 1024"); }},
       {"--planner-blocks", [&](auto& n, auto& v) { o.model.machine.planner_blocks = parse_whole(n, v, 1, 1024, "use a whole number of moves from 1 to 1024"); }},

@@ -49,7 +49,8 @@ void VirtualPrinter::wait_for_events(int stop_fd, double now_s, bool& stop) {
   pollfd fds[2] = {{stop_fd, POLLIN, 0}, {link_.master_fd(), 0, 0}};
   if (link_.is_open()) {
     // Reading stops while the pacer has no allowance: bytes then wait in the pty, as on a wire.
-    if (pacer_.allowance(now_s) >= 1) fds[1].events |= POLLIN;
+    // An idle wire is watched for the host's next bytes, which start their wire time then.
+    if (pacer_.idle() || pacer_.allowance(now_s) >= 1) fds[1].events |= POLLIN;
     else wake_s = std::min(wake_s, pacer_.next_read_s());
     if (link_.has_pending_output()) fds[1].events |= POLLOUT;
   }
@@ -63,12 +64,15 @@ void VirtualPrinter::wait_for_events(int stop_fd, double now_s, bool& stop) {
   }
   if (!link_.is_open()) return;
   if (fds[1].revents & POLLOUT) link_.flush();
-  if (fds[1].revents & POLLIN) read_input(monotonic_seconds());
+  if ((fds[1].revents & POLLIN) && pacer_.idle()) pacer_.wake(monotonic_seconds());
+  else if (fds[1].revents & POLLIN) read_input(monotonic_seconds());
   else if (fds[1].revents & (POLLHUP | POLLERR)) usleep(10000);  // not expected while we hold the slave
 }
 
 void VirtualPrinter::read_input(double now_s) {
-  const std::string bytes = link_.read_available(std::min(pacer_.allowance(now_s), kMaxReadBytes));
+  const std::size_t allowed = std::min(pacer_.allowance(now_s), kMaxReadBytes);
+  const std::string bytes = link_.read_available(allowed);
+  if (bytes.size() < allowed) pacer_.go_idle();  // the host's bytes are all in
   if (bytes.empty()) return;
   pacer_.consume(bytes.size());
   model_.receive(bytes, now_s);
