@@ -5,9 +5,8 @@
   With a virtual printer instead of a real one (its pseudo-terminal appears at $(arg port); it buffers
   like Marlin and moves in real time unless told otherwise):
     roslaunch nonplanar_slicer driver.launch virtual_printer:=true port:=/tmp/nps_printer
-    roslaunch nonplanar_slicer driver.launch virtual_printer:=true port:=/tmp/nps_printer \
-        virtual_printer_args:="--time-scale 0.01 --advanced-ok"
-  and faults through virtual_printer_args (the options of nps_virtual_printer's help text).
+  and its options through virtual_printer_args: a time scale (0.01 prints a hundred times faster
+  than real time), ADVANCED_OK, faults (the options of nps_virtual_printer's help text).
 -->
 <launch>
   <arg name="port" default="/dev/ttyACM0" doc="serial device of the printer (or where the virtual printer links its pty)"/>
