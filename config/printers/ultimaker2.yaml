@@ -20,7 +20,11 @@ first_layer_temperature_c: 210
 bed_temperature_c: 60
 first_layer_bed_temperature_c: 60
 fan_speed_percent: 100
-fan_start_layer: 2
+disable_fan_first_layers: 1
+# Short layers are slowed down (to 10 mm/s at the slowest) so each takes at least 5 s, and the
+# plastic of one layer has set before the next goes on.
+min_layer_time_s: 5
+min_print_speed_mm_s: 10
 
 # Ultimaker 2 Marlin defaults (Configuration.h of the UM2 firmware)
 machine_max_feedrate_x_mm_s: 300

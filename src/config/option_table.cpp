@@ -69,7 +69,11 @@ std::vector<OptionSpec> build_option_table() {
       NPS_OPTION(bed_temperature_c, 0, 150),
       NPS_OPTION(first_layer_bed_temperature_c, 0, 150),
       NPS_OPTION(fan_speed_percent, 0, 100),
-      NPS_OPTION(fan_start_layer, 1, 1000000),
+      NPS_OPTION(disable_fan_first_layers, 0, 1000000),
+      NPS_OPTION(min_layer_time_s, 0.0, 3600.0),
+      NPS_OPTION(min_print_speed_mm_s, 0.1, 1000.0),
+      NPS_OPTION(max_fan_speed_percent, 0, 100),
+      NPS_OPTION(fan_below_layer_time_s, 0.0, 3600.0),
       // G-code
       NPS_TEXT_OPTION(use_relative_e_distances),
       NPS_TEXT_OPTION(start_gcode),

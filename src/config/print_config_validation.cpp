@@ -116,6 +116,13 @@ void validate(const PrintConfig& config) {
                      format_number(config.machine_max_feedrate_e_mm_s) +
                      " mm/s; allowed at most the extruder's limit");
   }
+  if (config.max_fan_speed_percent < config.fan_speed_percent) {
+    throw InputError(std::string(kSource) + ": max_fan_speed_percent = " +
+                     std::to_string(config.max_fan_speed_percent) + " is below fan_speed_percent = " +
+                     std::to_string(config.fan_speed_percent) +
+                     "; the fan of short layers must be at least the normal fan (allowed " +
+                     std::to_string(config.fan_speed_percent) + "..100)");
+  }
   if (config.machine_acceleration_mm_s2 >
       std::max(config.machine_max_acceleration_x_mm_s2, config.machine_max_acceleration_y_mm_s2)) {
     throw InputError(std::string(kSource) + ": machine_acceleration_mm_s2 = " +

@@ -10,6 +10,7 @@
 #include "nonplanar_slicer/config/option_table.hpp"
 #include "nonplanar_slicer/gcode/gcode_reader.hpp"
 #include "nonplanar_slicer/gcode/gcode_writer.hpp"
+#include "nonplanar_slicer/gcode/layer_cooling.hpp"
 #include "nonplanar_slicer/gcode/printed_height_map.hpp"
 #include "nonplanar_slicer/gcode/print_time_estimator.hpp"
 
@@ -93,22 +94,36 @@ class GcodeGeneration {
     writer_.write_line("G90");
     writer_.write_line(config_.use_relative_e_distances ? "M83 ; relative E" : "M82 ; absolute E");
     writer_.write_line("G92 E0");
-    if (config_.fan_start_layer > 1 || config_.fan_speed_percent == 0) writer_.write_line("M107");
+    if (config_.disable_fan_first_layers > 0 || config_.fan_speed_percent == 0) {
+      writer_.write_line("M107");
+      fan_percent_ = 0;
+    }
   }
 
+  // The slow-down and fan of every layer, decided from a first, timed run (empty: none).
+  void set_cooling(std::vector<LayerCooling> cooling) { cooling_ = std::move(cooling); }
+  const std::vector<GcodeMove>& moves() const { return writer_.moves(); }
+
   void write_layer(const LayerToolpaths& layer, int position, int layer_total) {
-    const int layer_number = position + 1;  // 1-based, as fan_start_layer counts
     writer_.set_layer(position);
     writer_.write_line(";LAYER_CHANGE");
     writer_.write_line(";Z:" + format_number(layer.z_mm, 3));
     writer_.write_line(";HEIGHT:" + format_number(layer.height_mm, 3));
     last_height_mm_ = layer.height_mm;
     writer_.reset_e();
-    if (layer_number == 2 && layer_total >= 2) write_temperatures_after_first_layer();
-    if (layer_number == config_.fan_start_layer && config_.fan_speed_percent > 0) {
-      const long pwm = std::lround(config_.fan_speed_percent * 255.0 / 100.0);
-      writer_.write_line("M106 S" + std::to_string(pwm));
+    if (position == 1 && layer_total >= 2) write_temperatures_after_first_layer();
+    speed_factor_ = 1.0;
+    int fan = position < config_.disable_fan_first_layers ? 0 : config_.fan_speed_percent;
+    if (static_cast<std::size_t>(position) < cooling_.size()) {
+      const LayerCooling& cooling = cooling_[static_cast<std::size_t>(position)];
+      fan = cooling.fan_percent;
+      speed_factor_ = cooling.speed_factor;
+      if (speed_factor_ < 1.0) {
+        writer_.write_line("; cooling: the layer would take " + format_number(cooling.time_s, 2) +
+                           " s, extrusions slowed to " + format_number(100.0 * speed_factor_, 1) + " %");
+      }
     }
+    set_fan(fan);
     change_layer_height(layer);
     for (const ExtrusionPath& path : layer.paths) {
       if (path.points.size() < 2) continue;
@@ -147,6 +162,16 @@ class GcodeGeneration {
   }
 
  private:
+  void set_fan(int percent) {
+    if (percent == fan_percent_) return;
+    if (percent <= 0) {
+      writer_.write_line("M107");
+    } else {
+      writer_.write_line("M106 S" + std::to_string(std::lround(percent * 255.0 / 100.0)));
+    }
+    fan_percent_ = percent;
+  }
+
   void write_temperatures_after_first_layer() {
     if (config_.temperature_c > 0 &&
         config_.temperature_c != config_.first_layer_temperature_c) {
@@ -262,8 +287,9 @@ class GcodeGeneration {
     const double filament_per_mm = extrusion_cross_section_mm2(path.width_mm, height) *
                                    path.flow_factor * config_.extrusion_multiplier /
                                    filament_area_mm2_;
-    const double speed =
-        first_layer ? config_.first_layer_speed_mm_s : role_speed_mm_s(config_, path.role);
+    const double speed = slowed_speed_mm_s(
+        first_layer ? config_.first_layer_speed_mm_s : role_speed_mm_s(config_, path.role), speed_factor_,
+        config_.min_print_speed_mm_s);
     for (std::size_t i = 1; i < path.points.size(); ++i) {
       const Vec3 from = writer_.position();
       const Vec3 target = GcodeWriter::rounded(path.points[i]);
@@ -298,6 +324,9 @@ class GcodeGeneration {
   std::string last_shell_ = "none";
   double last_width_mm_ = -1.0;
   double last_height_mm_ = -1.0;
+  std::vector<LayerCooling> cooling_;
+  double speed_factor_ = 1.0;  // of the layer being written
+  int fan_percent_ = -1;       // -1: not set yet
 };
 
 // Travels only ever go below the layer's height towards a nonplanar path, so none goes lower
@@ -325,11 +354,27 @@ GcodeStats generate_gcode(const std::vector<LayerToolpaths>& layers, const Print
                           std::ostream& out, const ProgressCallback& progress) {
   PrintedHeightMap height_map = PrintedHeightMap::covering(layers, kHeightMapCellMm, kHeightMapMarginMm);
   height_map.set_floor(lowest_travel_z(layers) - kHeightMapFloorMarginMm);
-  GcodeGeneration generation(config, out, std::move(height_map));
-  generation.write_start();
   const int layer_count = static_cast<int>(layers.size());
+  const CoolingOptions cooling = cooling_options(config);
+  const bool timed_first = cooling_needs_layer_times(cooling);
+  // With cooling the layers are written twice: first to nowhere, to time them as planned.
+  const double pass_share = timed_first ? 0.5 : 1.0;
+  std::vector<LayerCooling> cooling_plan;
+  if (timed_first) {
+    std::ostream discard(nullptr);
+    GcodeGeneration timing(config, discard, height_map);
+    timing.write_start();
+    for (int i = 0; i < layer_count; ++i) {
+      report_progress(progress, {"gcode", pass_share * i / std::max(1, layer_count), i});
+      timing.write_layer(layers[i], i, layer_count);
+    }
+    cooling_plan = plan_cooling(timing.moves(), layer_count, cooling, motion_limits_from(config));
+  }
+  GcodeGeneration generation(config, out, std::move(height_map));
+  generation.set_cooling(std::move(cooling_plan));
+  generation.write_start();
   for (int i = 0; i < layer_count; ++i) {
-    report_progress(progress, {"gcode", static_cast<double>(i) / std::max(1, layer_count), i});
+    report_progress(progress, {"gcode", 1.0 - pass_share + pass_share * i / std::max(1, layer_count), i});
     generation.write_layer(layers[i], i, layer_count);
   }
   GcodeStats stats = generation.write_end(layer_count);

@@ -58,7 +58,7 @@ PrintConfig test_config() {
   config.retract_length_mm = 1.0;
   config.retract_before_travel_mm = 2.0;
   config.retract_lift_mm = 0.0;
-  config.fan_start_layer = 2;
+  config.disable_fan_first_layers = 1;
   return config;
 }
 
@@ -228,7 +228,7 @@ TEST(GcodeGenerator, RetractsOnLongTravelsOnly) {
   EXPECT_NEAR(highest_travel_z, 0.6, 1e-9) << "long travels lift by retract_lift_mm";
 }
 
-TEST(GcodeGenerator, FanStartsAtFanStartLayer) {
+TEST(GcodeGenerator, FanStaysOffForTheDisabledFirstLayers) {
   std::vector<LayerToolpaths> layers = two_layers();
   LayerToolpaths third = layers[1];
   third.index = 2;
@@ -238,7 +238,7 @@ TEST(GcodeGenerator, FanStartsAtFanStartLayer) {
   }
   layers.push_back(third);
   PrintConfig config = test_config();
-  config.fan_start_layer = 3;
+  config.disable_fan_first_layers = 2;
   config.fan_speed_percent = 50;
   const Generated generated = generate(layers, config);
   const std::size_t fan_on = generated.text.find("\nM106 S128\n");

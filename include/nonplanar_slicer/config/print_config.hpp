@@ -72,8 +72,17 @@ struct PrintConfig {
   int first_layer_temperature_c = 215;
   int bed_temperature_c = 60;
   int first_layer_bed_temperature_c = 60;
-  int fan_speed_percent = 100;
-  int fan_start_layer = 2;  // 1-based layer from which the fan runs
+  int fan_speed_percent = 100;      // the fan for layers that take long enough
+  int disable_fan_first_layers = 1;  // the fan stays off for this many layers (bed adhesion)
+  // Cooling of short layers (PrusaSlicer's meaning): a layer estimated to take less than
+  // min_layer_time_s has all its extrusions slowed by one factor so it takes that long, none
+  // below min_print_speed_mm_s (0: no slow-down). The fan rises linearly from
+  // fan_speed_percent, at fan_below_layer_time_s, to max_fan_speed_percent at min_layer_time_s
+  // and below, judged on the layer's time before the slow-down (0: a fixed fan).
+  double min_layer_time_s = 0.0;
+  double min_print_speed_mm_s = 10.0;
+  int max_fan_speed_percent = 100;
+  double fan_below_layer_time_s = 0.0;
 
   // G-code
   bool use_relative_e_distances = false;

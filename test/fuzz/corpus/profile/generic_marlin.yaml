@@ -19,7 +19,7 @@ first_layer_temperature_c: 210
 bed_temperature_c: 60
 first_layer_bed_temperature_c: 65
 fan_speed_percent: 100
-fan_start_layer: 2
+disable_fan_first_layers: 1
 
 machine_max_feedrate_x_mm_s: 200
 machine_max_feedrate_y_mm_s: 200
