@@ -152,7 +152,7 @@ std::string format_array(const double* values, std::size_t count) {
 
 template <>
 const std::vector<std::string>& enum_names<InfillPattern>() {
-  static const std::vector<std::string> names = {"rectilinear", "grid", "concentric"};
+  static const std::vector<std::string> names = {"rectilinear", "grid", "concentric", "gyroid", "honeycomb"};
   return names;
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "nonplanar_slicer/geometry/polygon_ops.hpp"
+#include "nonplanar_slicer/toolpaths/lattice_infill.hpp"
 
 namespace nps {
 namespace {
@@ -133,6 +134,18 @@ FillPaths fill_area(const ExPolygons& area, const FillOptions& options) {
         Polylines lines = parallel_lines(inner, angle, grid_spacing);
         result.lines.insert(result.lines.end(), lines.begin(), lines.end());
       }
+      break;
+    }
+    case InfillPattern::Gyroid:
+    case InfillPattern::Honeycomb: {
+      // The lattice is cut to 'inner', but the density is of the whole area: the band between
+      // them gets its share on the lines inside (a thin area would otherwise lose most of it).
+      const double inner_area = area_mm2(inner);
+      if (inner_area <= 0.0) break;
+      const double lattice_density = std::min(1.0, density * area_mm2(area) / inner_area);
+      result.lines = options.pattern == InfillPattern::Gyroid
+                         ? gyroid_lines(inner, options.z_mm, lattice_density, options.spacing, options.angle_deg)
+                         : honeycomb_lines(inner, lattice_density, options.spacing, options.angle_deg);
       break;
     }
     case InfillPattern::Concentric: {

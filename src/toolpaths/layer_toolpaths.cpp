@@ -74,7 +74,12 @@ std::vector<IslandPaths> build_island_paths(const Layer& layer,
   FillOptions sparse = solid;
   sparse.pattern = options.infill_pattern;
   sparse.density = options.infill_density;
-  if (options.infill_pattern == InfillPattern::Grid) sparse.angle_deg = options.infill_angle_deg;
+  // Patterns that cross themselves keep one direction: their layers must stack.
+  if (options.infill_pattern == InfillPattern::Grid || options.infill_pattern == InfillPattern::Gyroid ||
+      options.infill_pattern == InfillPattern::Honeycomb) {
+    sparse.angle_deg = options.infill_angle_deg;
+  }
+  sparse.z_mm = layer.slice_z_mm;
 
   std::vector<IslandPaths> result;
   result.reserve(islands.size());

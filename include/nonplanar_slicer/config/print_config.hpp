@@ -7,7 +7,9 @@
 
 namespace nps {
 
-enum class InfillPattern { Rectilinear, Grid, Concentric };
+// Sparse infill. Honeycomb is the hexagonal (2D) one, the same cells in every layer; gyroid is
+// the 3D gyroid cut at each layer's height.
+enum class InfillPattern { Rectilinear, Grid, Concentric, Gyroid, Honeycomb };
 enum class SeamPosition { Nearest, Aligned, Rear };
 // Which printhead model judges the nonplanar surfaces: the thesis's cone (2D, per layer), the
 // URDF head in FCL against an OctoMap of the printed volume, or both (the cone first).

@@ -1,4 +1,4 @@
-// Infill patterns: rectilinear (zig-zag), grid and concentric, at any density.
+// Infill patterns: rectilinear (zig-zag), grid, concentric, gyroid and honeycomb, at any density.
 #pragma once
 
 #include "nonplanar_slicer/config/print_config.hpp"
@@ -11,6 +11,7 @@ struct FillOptions {
   double density = 1.0;     // 0..1 of a solid fill
   double angle_deg = 45.0;  // line direction (rectilinear and grid)
   coord_t spacing = 450;    // line centre distance at 100 %
+  double z_mm = 0.0;        // height of the layer (the gyroid's cut)
 };
 
 struct FillPaths {
