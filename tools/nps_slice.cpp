@@ -12,15 +12,19 @@
 #include "nonplanar_slicer/common/error.hpp"
 #include "nonplanar_slicer/config/print_config.hpp"
 #include "nonplanar_slicer/pipeline/head_review.hpp"
+#include "nonplanar_slicer/pipeline/part_arrangement.hpp"
 #include "nonplanar_slicer/pipeline/slicer.hpp"
 
 namespace {
 
 const char* kUsage =
-    "usage: nps_slice MODEL -o OUT.gcode [--profile NAME|FILE] [--set key=value ...] [--quiet]\n"
+    "usage: nps_slice MODEL [--set placement=... ...] [MODEL ...] -o OUT.gcode [--profile NAME|FILE]\n"
+    "                 [--set key=value ...] [--quiet]\n"
     "       nps_slice --list-options\n"
     "\n"
-    "Slices MODEL (STL, OBJ, PLY, 3MF) to Marlin G-code.\n"
+    "Slices MODEL (STL, OBJ, PLY, 3MF) to Marlin G-code; several models print together, layer by layer.\n"
+    "A placement option (scale, rotation_deg, translation_mm, center_on_bed) set after a MODEL applies\n"
+    "to that model alone; parts left centred on the bed are arranged in rows part_spacing_mm apart.\n"
     "  -o, --output FILE     where the G-code goes (written only when slicing succeeds)\n"
     "  -p, --profile NAME    a printer profile under config/printers/ (default generic_marlin)\n"
     "                        or a path to a YAML profile\n"
@@ -39,9 +43,21 @@ std::string format_duration(double seconds) {
   return text;
 }
 
+using Settings = std::vector<std::pair<std::string, std::string>>;
+
+bool is_placement_key(const std::string& key) {
+  return key == "scale" || key == "rotation_deg" || key == "translation_mm" || key == "center_on_bed";
+}
+
+struct Model {
+  std::string path;
+  Settings placement;  // placement options given after it
+};
+
 struct Arguments {
-  std::string model, output, profile = "generic_marlin";
-  std::vector<std::pair<std::string, std::string>> sets;
+  std::vector<Model> models;
+  std::string output, profile = "generic_marlin";
+  Settings sets;
   bool quiet = false;
   bool timings = false;
   std::string volume_bt;
@@ -61,15 +77,19 @@ bool parse_arguments(int argc, char** argv, Arguments& args) {
       const std::string kv = value("--set");
       const auto eq = kv.find('=');
       if (eq == std::string::npos || eq == 0) throw std::invalid_argument("--set wants KEY=VALUE, got '" + kv + "'");
-      args.sets.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+      const std::string key = kv.substr(0, eq);
+      if (is_placement_key(key) && !args.models.empty()) {
+        args.models.back().placement.emplace_back(key, kv.substr(eq + 1));
+      } else {
+        args.sets.emplace_back(key, kv.substr(eq + 1));
+      }
     } else if (a == "-q" || a == "--quiet") args.quiet = true;
     else if (a == "--timings") args.timings = true;
     else if (a == "--save-volume") args.volume_bt = value("--save-volume");
     else if (!a.empty() && a[0] == '-') throw std::invalid_argument("unknown option '" + a + "'");
-    else if (args.model.empty()) args.model = a;
-    else throw std::invalid_argument("more than one model given ('" + args.model + "', '" + a + "')");
+    else args.models.push_back({a, {}});
   }
-  if (args.model.empty()) throw std::invalid_argument("no model given");
+  if (args.models.empty()) throw std::invalid_argument("no model given");
   if (args.output.empty()) throw std::invalid_argument("no output given (-o OUT.gcode)");
   return true;
 }
@@ -155,7 +175,21 @@ int main(int argc, char** argv) {
       }
       return true;
     };
-    const nps::SliceResult result = nps::slice_file(args.model, config, args.output, progress, nps::default_package_dir(), args.volume_bt);
+    nps::SliceResult result;
+    if (args.models.size() == 1) {
+      for (const auto& [key, value] : args.models[0].placement) nps::set_option(config, key, value);
+      result = nps::slice_file(args.models[0].path, config, args.output, progress, nps::default_package_dir(), args.volume_bt);
+    } else {
+      std::vector<std::string> paths;
+      std::vector<nps::Placement> placements;
+      for (const Model& model : args.models) {
+        nps::PrintConfig own = config;
+        for (const auto& [key, value] : model.placement) nps::set_option(own, key, value);
+        paths.push_back(model.path);
+        placements.push_back(nps::part_placement(own));
+      }
+      result = nps::slice_files(paths, placements, config, args.output, progress);
+    }
     if (show_progress) std::fputs("\r\033[K", stderr);
     print_summary(result, args.output);
     for (std::size_t i = 0; i + 1 < stages.size(); ++i) {

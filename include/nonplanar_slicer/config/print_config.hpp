@@ -133,6 +133,8 @@ struct PrintConfig {
   std::array<double, 3> rotation_deg = {0.0, 0.0, 0.0};  // about X, then Y, then Z
   std::array<double, 3> translation_mm = {0.0, 0.0, 0.0};  // used when center_on_bed is false
   bool center_on_bed = true;
+  // Several parts in one job: the gap between parts arranged on the bed (those centred on it).
+  double part_spacing_mm = 6.0;
 
   // Resource limits (untrusted input)
   long max_facets = 20000000;

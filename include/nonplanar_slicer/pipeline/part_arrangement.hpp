@@ -1,0 +1,55 @@
+// Several parts in one job: each placed as asked or arranged, checked, merged into one mesh.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "nonplanar_slicer/common/progress.hpp"
+#include "nonplanar_slicer/config/print_config.hpp"
+#include "nonplanar_slicer/geometry/triangle_mesh.hpp"
+#include "nonplanar_slicer/pipeline/slicer.hpp"
+
+namespace nps {
+
+// One part of a job.
+struct JobPart {
+  std::string name;        // the file, or "part 2": names the part in errors
+  TriangleMesh mesh;       // as read (unplaced)
+  Placement placement;     // center_on_bed: arranged with the other such parts
+  MeshReport mesh_report;  // what reading it found
+};
+
+// The placement options of 'config' (scale, rotation_deg, translation_mm, center_on_bed).
+Placement part_placement(const PrintConfig& config);
+
+// Where each part went, in the order given.
+struct ArrangedParts {
+  TriangleMesh mesh;                 // every part where it prints, as one mesh
+  std::vector<BoundingBox3> bounds;  // per part, after placement
+};
+
+// Places every part: those with center_on_bed are arranged left to right in rows,
+// part_spacing_mm apart, and the group is centred on the bed; the others go where their
+// placement says. Throws InputError naming the part when one leaves the bed or is taller than
+// max_print_height_mm, and naming both parts, the height and the shared area when two parts'
+// cross-sections overlap at some layer.
+ArrangedParts arrange_parts(std::vector<JobPart> parts, const PrintConfig& config);
+
+// 'config' with the placement that leaves an arranged mesh where it is (no scale, rotation or
+// move), for the Slicer that plans it.
+PrintConfig config_for_arranged_mesh(PrintConfig config);
+
+// Reads every file of 'mesh_paths' (with the placement of 'placements[i]'), arranges them,
+// slices them together layer by layer with 'config' and writes 'gcode_path', as slice_file does
+// for one part. InputError for bad input, naming the file; nothing is written then.
+SliceResult slice_files(const std::vector<std::string>& mesh_paths, const std::vector<Placement>& placements,
+                        const PrintConfig& config, const std::string& gcode_path,
+                        const ProgressCallback& progress = {},
+                        const std::string& package_dir = default_package_dir());
+
+// The same for parts already in memory (the ROS node's list of parts), with a slicer whose
+// config is config_for_arranged_mesh of 'config'.
+SliceResult slice_parts(std::vector<JobPart> parts, const PrintConfig& config, const Slicer& slicer,
+                        const std::string& gcode_path, const ProgressCallback& progress = {});
+
+}  // namespace nps
