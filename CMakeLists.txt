@@ -51,7 +51,7 @@ find_package(octomap REQUIRED)
 find_package(urdfdom REQUIRED)
 
 if(NPS_ROS)
-  add_message_files(DIRECTORY msg FILES SurfaceReport.msg GcodeChunk.msg PrinterStatus.msg)
+  add_message_files(DIRECTORY msg FILES SurfaceReport.msg GcodeChunk.msg PrinterStatus.msg SlicePart.msg)
   add_service_files(DIRECTORY srv FILES Slice.srv)
   add_action_files(DIRECTORY action FILES Slice.action)
   generate_messages(DEPENDENCIES std_msgs geometry_msgs shape_msgs actionlib_msgs sensor_msgs)

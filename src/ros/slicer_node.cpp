@@ -19,6 +19,7 @@
 #include "nonplanar_slicer/config/print_config.hpp"
 #include "nonplanar_slicer/gcode/gcode_reader.hpp"
 #include "nonplanar_slicer/io/mesh_reader.hpp"
+#include "nonplanar_slicer/pipeline/part_arrangement.hpp"
 #include "nonplanar_slicer/pipeline/slicer.hpp"
 #include "nonplanar_slicer/ros/marker_conversion.hpp"
 #include "nonplanar_slicer/ros/msg_conversion.hpp"
@@ -67,6 +68,7 @@ Slice::Request ToSliceRequest(const SliceGoal& goal) {
   request.stream_to_printer = goal.stream_to_printer;
   request.skip_markers = goal.skip_markers;
   request.skip_collision_check = goal.skip_collision_check;
+  request.parts = goal.parts;
   return request;
 }
 
@@ -85,6 +87,37 @@ SliceResult ToSliceResult(const Slice::Response& response) {
   result.slicing_time = response.slicing_time;
   result.collision_count = response.collision_count;
   return result;
+}
+
+// The parts of a request with several, each read and given the placement of its pose.
+std::vector<nps::JobPart> ToJobParts(const std::vector<SlicePart>& parts, const nps::PrintConfig& config) {
+  std::vector<nps::JobPart> job_parts;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    nps::JobPart part;
+    const std::string path = ResolveMeshPath(parts[i].mesh_path);
+    part.name = path.empty() ? "parts[" + std::to_string(i) + "]" : path;
+    if (!path.empty()) {
+      nps::MeshLimits limits;
+      limits.max_facets = config.max_facets;
+      limits.max_file_size_mb = config.max_file_size_mb;
+      part.mesh = nps::load_mesh(path, &part.mesh_report, limits);
+    } else {
+      if (static_cast<long double>(parts[i].mesh.triangles.size()) > static_cast<long double>(config.max_facets)) {
+        throw nps::InputError(part.name + ": has " + std::to_string(parts[i].mesh.triangles.size()) +
+                              " triangles, over the limit max_facets = " + std::to_string(config.max_facets));
+      }
+      part.mesh = ToTriangleMesh(parts[i].mesh, part.name, &part.mesh_report);
+    }
+    nps::PrintConfig own = config;
+    try {
+      ApplyMeshPose(parts[i].pose, own);
+    } catch (const nps::InputError& error) {
+      throw nps::InputError(part.name + ": " + error.what());
+    }
+    part.placement = nps::part_placement(own);
+    job_parts.push_back(std::move(part));
+  }
+  return job_parts;
 }
 
 std::string ReadFile(const std::string& path) {
@@ -351,19 +384,26 @@ void SlicerNode::RunJob(const Slice::Request& request, const std::string& job_id
   // The URDF head check is skipped; the cone, part of finding the surfaces, still judges.
   if (request.skip_collision_check) config.collision_model = nps::CollisionModel::Cone;
   ApplyMeshPose(request.mesh_pose, config);
-  nps::Slicer slicer(config, package_dir);
+  if (!request.parts.empty() && (!request.mesh_path.empty() || !request.mesh.triangles.empty())) {
+    throw nps::InputError("parts: give the job's meshes either as mesh_path / mesh or as the list parts, not both");
+  }
+  // Several parts are placed before planning; the slicer then leaves the merged mesh where it is.
+  nps::Slicer slicer(request.parts.empty() ? config : nps::config_for_arranged_mesh(config), package_dir);
   slicer.use_printer(RobotDescriptionPrinter());
   // 1 mm cubes: enough to see what the head was tested against, small enough for rviz.
   if (!request.skip_markers) slicer.keep_printed_volume(1.0);
 
   const std::string mesh_path = ResolveMeshPath(request.mesh_path);
-  const std::string stem = mesh_path.empty() ? "mesh" : fs::path(mesh_path).stem().string();
+  const std::string stem =
+      !request.parts.empty() ? "parts" : mesh_path.empty() ? "mesh" : fs::path(mesh_path).stem().string();
   fs::create_directories(output_dir_);
   const std::string gcode_path = ResolveGcodePath(request.gcode_path, output_dir_, stem + "-" + job_id + ".gcode");
   fs::create_directories(fs::path(gcode_path).parent_path());
 
   nps::SliceResult result;
-  if (!mesh_path.empty()) {
+  if (!request.parts.empty()) {
+    result = nps::slice_parts(ToJobParts(request.parts, config), config, slicer, gcode_path, progress);
+  } else if (!mesh_path.empty()) {
     result = nps::slice_file(mesh_path, slicer, gcode_path, progress);
   } else {
     const auto started = std::chrono::steady_clock::now();

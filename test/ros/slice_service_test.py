@@ -15,6 +15,7 @@ import roslib.packages
 import rospy
 import rostest
 from geometry_msgs.msg import Point
+from nonplanar_slicer.msg import SlicePart
 from nonplanar_slicer.srv import Slice, SliceRequest
 from shape_msgs.msg import Mesh, MeshTriangle
 
@@ -148,6 +149,24 @@ class SliceServiceTest(unittest.TestCase):
             self.assertTrue(replies[name].success, replies[name].message)
             self.assertTrue(filecmp.cmp(replies[name].gcode_path, alone[name], shallow=False),
                             "job %s asked together with others differs from the same job alone" % name)
+
+    def test_several_parts_print_together_like_the_cli(self):
+        placed = SlicePart(mesh_path=self.cube)
+        placed.pose.position.x = 0.030  # m: the part's corner goes to x = y = 30 mm
+        placed.pose.position.y = 0.030
+        placed.pose.orientation.w = 1.0
+        response = self.call(parts=[SlicePart(mesh_path=self.cube), placed], profile="ultimaker2")
+        self.assertTrue(response.success, response.message)
+        self.assertIn("2 parts printed together", response.message)
+        cli = roslib.packages.find_node(PKG, "nps_slice")[0]
+        cli_out = os.path.join(self.tmp, "cli_parts.gcode")
+        subprocess.run([cli, self.cube, self.cube, "--set", "center_on_bed=false", "--set", "translation_mm=[30,30,0]",
+                        "-o", cli_out, "--profile", "ultimaker2", "--quiet"], check=True, stdout=subprocess.DEVNULL)
+        self.assertTrue(filecmp.cmp(response.gcode_path, cli_out, shallow=False),
+                        "the service's G-code %s differs from nps_slice's %s" % (response.gcode_path, cli_out))
+        # Two parts in one place, or parts beside a mesh_path, are refused.
+        self.assert_refused(self.call(parts=[placed, placed]), "overlap", self.cube)
+        self.assert_refused(self.call(mesh_path=self.cube, parts=[placed]), "parts")
 
     def test_bad_requests_fail_with_a_message_and_the_node_keeps_serving(self):
         missing = os.path.join(self.tmp, "no_such_part.stl")
