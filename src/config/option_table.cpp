@@ -42,6 +42,10 @@ std::vector<OptionSpec> build_option_table() {
       NPS_OPTION(infill_angle_deg, -360.0, 360.0),
       NPS_OPTION(infill_overlap_percent, 0.0, 100.0),
       NPS_TEXT_OPTION(seam_position),
+      NPS_TEXT_OPTION(ironing),
+      NPS_OPTION(ironing_flow_percent, 0.0, 100.0),
+      NPS_OPTION(ironing_spacing_mm, 0.01, 2.0),
+      NPS_OPTION(ironing_speed_mm_s, 1.0, 1000.0),
       NPS_OPTION(resolution_mm, 0.0, 1.0),
       // Skirt and brim
       NPS_OPTION(skirts, 0, 100),
@@ -160,6 +164,12 @@ const std::vector<std::string>& enum_names<InfillPattern>() {
 template <>
 const std::vector<std::string>& enum_names<SeamPosition>() {
   static const std::vector<std::string> names = {"nearest", "aligned", "rear"};
+  return names;
+}
+
+template <>
+const std::vector<std::string>& enum_names<IroningType>() {
+  static const std::vector<std::string> names = {"off", "top", "topmost"};
   return names;
 }
 

@@ -40,6 +40,7 @@ double role_speed_mm_s(const PrintConfig& config, ExtrusionRole role) {
     case ExtrusionRole::TopSolidInfill: return config.top_solid_infill_speed_mm_s;
     case ExtrusionRole::Skirt:
     case ExtrusionRole::Brim: return config.skirt_speed_mm_s;
+    case ExtrusionRole::Ironing: return config.ironing_speed_mm_s;
   }
   return config.perimeter_speed_mm_s;
 }

@@ -21,6 +21,7 @@
 #include "nonplanar_slicer/nonplanar/shell_toolpaths.hpp"
 #include "nonplanar_slicer/pipeline/head_review.hpp"
 #include "nonplanar_slicer/slicing/classify_surfaces.hpp"
+#include "nonplanar_slicer/toolpaths/ironing.hpp"
 #include "nonplanar_slicer/toolpaths/layer_toolpaths.hpp"
 #include "nonplanar_slicer/toolpaths/skirt_brim.hpp"
 
@@ -274,9 +275,13 @@ SliceResult Slicer::plan_once(const TriangleMesh& mesh, const ProgressCallback& 
 
   report_progress(progress, {"fill", 0.65, -1});
   std::vector<std::vector<IslandPaths>> island_paths(n);
+  // Topmost ironing runs only where nothing of the part lies above.
+  const std::vector<ExPolygons> open_above =
+      c.ironing == IroningType::Topmost ? areas_open_above(result.slices) : std::vector<ExPolygons>();
   tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
     deadline.check("fill");
-    island_paths[i] = build_island_paths(result.layers[i], perimeters[i], surfaces[i], options);
+    island_paths[i] = build_island_paths(result.layers[i], perimeters[i], surfaces[i], options,
+                                         open_above.empty() ? nullptr : &open_above[i]);
   });
 
   report_progress(progress, {"order", 0.8, -1});

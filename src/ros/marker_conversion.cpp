@@ -91,6 +91,7 @@ std::string FeatureNamespace(const nps::ExtrusionPath& path) {
     case ExtrusionRole::TopSolidInfill: return "top";
     case ExtrusionRole::Skirt:
     case ExtrusionRole::Brim: return "skirt_brim";
+    case ExtrusionRole::Ironing: return "ironing";
   }
   return "perimeter";
 }

@@ -15,6 +15,7 @@ const char* role_name(ExtrusionRole role) {
     case ExtrusionRole::TopSolidInfill: return "Top solid infill";
     case ExtrusionRole::Skirt:
     case ExtrusionRole::Brim: return "Skirt/Brim";
+    case ExtrusionRole::Ironing: return "Ironing";
   }
   return "Perimeter";
 }

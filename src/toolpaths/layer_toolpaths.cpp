@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "nonplanar_slicer/geometry/polygon_ops.hpp"
+#include "nonplanar_slicer/toolpaths/ironing.hpp"
 
 namespace nps {
 
@@ -25,6 +26,9 @@ ToolpathOptions toolpath_options(const PrintConfig& config, const Point& seam_re
   o.resolution_mm = config.resolution_mm;
   o.seam.position = config.seam_position;
   o.seam.aligned_reference = seam_reference;
+  o.ironing = config.ironing;
+  o.ironing_spacing_mm = config.ironing_spacing_mm;
+  o.ironing_flow = config.ironing_flow_percent / 100.0;
   return o;
 }
 
@@ -62,7 +66,8 @@ void add_fill(const ExPolygons& area, ExtrusionRole role, const FillOptions& fil
 std::vector<IslandPaths> build_island_paths(const Layer& layer,
                                             const std::vector<IslandPerimeters>& islands,
                                             const LayerSurfaces& surfaces,
-                                            const ToolpathOptions& options) {
+                                            const ToolpathOptions& options,
+                                            const ExPolygons* ironing_area) {
   const double width_mm = layer_extrusion_width_mm(options, layer);
   const coord_t spacing = scaled(line_spacing_mm(width_mm, layer.height_mm()));
   FillOptions solid;
@@ -110,6 +115,12 @@ std::vector<IslandPaths> build_island_paths(const Layer& layer,
         sparse_area = intersection_ex(offset_ex(sparse_area, scaled(options.infill_overlap_mm)), {island.island});
       }
       add_fill(sparse_area, ExtrusionRole::InternalInfill, sparse, width_mm, paths.fills);
+      if (options.ironing != IroningType::Off && !surfaces.top.empty()) {
+        ExPolygons top = intersection_ex(surfaces.top, area);
+        if (ironing_area) top = intersection_ex(top, *ironing_area);
+        // Across the top fill's lines, so the nozzle smooths their ridges.
+        paths.ironing = plan_ironing(top, options.ironing_spacing_mm, solid.angle_deg + 90.0, width_mm);
+      }
     }
     result.push_back(std::move(paths));
   }
@@ -120,6 +131,8 @@ namespace {
 
 void append_3d(std::vector<PlanarPath>& planar, const Layer& layer, const ToolpathOptions& options,
                LayerToolpaths& out) {
+  const double ironing_flow = ironing_flow_factor(options.ironing_flow, options.ironing_spacing_mm,
+                                                  layer_extrusion_width_mm(options, layer), layer.height_mm());
   const coord_t tolerance = scaled(options.resolution_mm);
   for (PlanarPath& path : planar) {
     // Loops are already opened at their seam and repeat the first point at the end.
@@ -130,6 +143,7 @@ void append_3d(std::vector<PlanarPath>& planar, const Layer& layer, const Toolpa
     extrusion.width_mm = path.width_mm;
     extrusion.height_mm = layer.height_mm();
     extrusion.closed = path.closed;
+    if (path.role == ExtrusionRole::Ironing) extrusion.flow_factor = ironing_flow;
     extrusion.points.reserve(simple.size());
     for (const Point& p : simple) extrusion.points.emplace_back(unscaled(p.X), unscaled(p.Y), layer.top_z_mm);
     out.paths.push_back(std::move(extrusion));
@@ -175,6 +189,10 @@ LayerToolpaths order_layer(const Layer& layer, std::vector<PlanarPath> skirt_and
     ordered.insert(ordered.end(), island.fills.begin(), island.fills.end());
     append_3d(ordered, layer, options, out);
   }
+  std::vector<PlanarPath> ironing;
+  for (IslandPaths& island : islands) ironing.insert(ironing.end(), island.ironing.begin(), island.ironing.end());
+  order_nearest(ironing, position, options.seam);
+  append_3d(ironing, layer, options, out);
   return out;
 }
 

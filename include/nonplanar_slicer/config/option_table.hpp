@@ -17,7 +17,7 @@ using OptionMember = std::variant<double PrintConfig::*, int PrintConfig::*, lon
                                   std::array<double, 2> PrintConfig::*,
                                   std::array<double, 3> PrintConfig::*,
                                   InfillPattern PrintConfig::*, SeamPosition PrintConfig::*,
-                                  CollisionModel PrintConfig::*>;
+                                  CollisionModel PrintConfig::*, IroningType PrintConfig::*>;
 
 struct OptionSpec {
   const char* key;
@@ -35,6 +35,8 @@ template <>
 const std::vector<std::string>& enum_names<SeamPosition>();
 template <>
 const std::vector<std::string>& enum_names<CollisionModel>();
+template <>
+const std::vector<std::string>& enum_names<IroningType>();
 
 // All options in the order a profile lists them.
 const std::vector<OptionSpec>& option_table();

@@ -11,6 +11,10 @@ namespace nps {
 // the 3D gyroid cut at each layer's height.
 enum class InfillPattern { Rectilinear, Grid, Concentric, Gyroid, Honeycomb };
 enum class SeamPosition { Nearest, Aligned, Rear };
+// Ironing: a second pass over top surfaces with little flow. Top: every top surface (and the
+// top shell of every nonplanar surface, along the surface); topmost: only top areas with
+// nothing of the part above them anywhere (seen from straight above), and the nonplanar tops.
+enum class IroningType { Off, Top, Topmost };
 // Which printhead model judges the nonplanar surfaces: the thesis's cone (2D, per layer), the
 // URDF head in FCL against an OctoMap of the printed volume, or both (the cone first).
 enum class CollisionModel { Cone, Urdf, Both };
@@ -44,6 +48,10 @@ struct PrintConfig {
   double infill_angle_deg = 45.0;          // rectilinear alternates this and +90 per layer
   double infill_overlap_percent = 15.0;    // of extrusion width, infill into the perimeters
   SeamPosition seam_position = SeamPosition::Aligned;
+  IroningType ironing = IroningType::Off;
+  double ironing_flow_percent = 15.0;  // of a solid layer's volume over the ironed area
+  double ironing_spacing_mm = 0.1;     // between ironing lines
+  double ironing_speed_mm_s = 15.0;
   double resolution_mm = 0.0125;           // Douglas-Peucker tolerance
 
   // Skirt and brim

@@ -19,6 +19,7 @@ enum class ExtrusionRole {
   BottomSolidInfill,  // the surface on the bed or over air
   Skirt,              // priming loops around the part
   Brim,               // adhesion loops attached to the first layer
+  Ironing,            // the nozzle smoothing a top surface again with little flow
 };
 
 // The ;TYPE: comment PrusaSlicer's G-code viewer reads for 'role' ("External perimeter", ...).

@@ -25,6 +25,9 @@ struct ToolpathOptions {
   double infill_angle_deg = 45.0;
   double resolution_mm = 0.0125;
   SeamOptions seam;
+  IroningType ironing = IroningType::Off;
+  double ironing_spacing_mm = 0.1;
+  double ironing_flow = 0.15;  // 0..1 of a solid layer's volume over the ironed area
 };
 
 // The toolpath options of 'config'; 'seam_reference' is the fixed point aligned seams aim at.
@@ -45,18 +48,21 @@ struct IslandPaths {
   // Loops grouped by depth, the groups in print order (inner to outer, or outer first).
   std::vector<std::vector<PlanarPath>> perimeters;
   std::vector<PlanarPath> fills;       // gap fill and infill, ordered later by proximity
+  std::vector<PlanarPath> ironing;     // printed after everything else of the layer
   Point anchor;                        // a point of the island, for ordering islands
 };
 
 // Builds the unordered paths of every island of a layer. Solid surfaces get 100 % rectilinear
-// fill, the direction turning 90 degrees each layer; sparse ones the chosen pattern.
+// fill, the direction turning 90 degrees each layer; sparse ones the chosen pattern. With
+// ironing on, top surfaces are ironed (only within 'ironing_area' when it is given).
 std::vector<IslandPaths> build_island_paths(const Layer& layer,
                                             const std::vector<IslandPerimeters>& islands,
                                             const LayerSurfaces& surfaces,
-                                            const ToolpathOptions& options);
+                                            const ToolpathOptions& options,
+                                            const ExPolygons* ironing_area = nullptr);
 
-// Orders a layer's paths (skirt and brim first, then island by island, nearest first), opens
-// loops at their seams, simplifies (Douglas-Peucker) and lifts them to the layer's height.
+// Orders a layer's paths (skirt and brim first, then island by island, nearest first, then
+// the ironing of all islands), opens loops at their seams, simplifies (Douglas-Peucker) and lifts them to the layer's height.
 // 'position' is where the head is; it ends where the layer ends.
 LayerToolpaths order_layer(const Layer& layer, std::vector<PlanarPath> skirt_and_brim,
                            std::vector<IslandPaths> islands, const ToolpathOptions& options,
