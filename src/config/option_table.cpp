@@ -101,6 +101,7 @@ std::vector<OptionSpec> build_option_table() {
       NPS_OPTION(translation_mm, -10000.0, 10000.0),
       NPS_TEXT_OPTION(center_on_bed),
       NPS_OPTION(part_spacing_mm, 0.0, 1000.0),
+      NPS_TEXT_OPTION(sequential_printing),
       NPS_TEXT_OPTION(nonplanar_layers),
       NPS_OPTION(nonplanar_max_angle_deg, 0.5, 60.0),
       NPS_OPTION(nonplanar_max_height_mm, 0.1, 100.0),

@@ -129,7 +129,8 @@ class GcodeGeneration {
     for (const ExtrusionPath& path : layer.paths) {
       if (path.points.size() < 2) continue;
       travel_to(path.points.front(), layer.z_mm);
-      extrude(path, layer, position == 0);
+      // A sequential print starts each part with a layer at the first layer's height.
+      extrude(path, layer, position == 0 || layer.z_mm <= config_.first_layer_height_mm + 1e-9);
     }
   }
 
@@ -330,11 +331,15 @@ class GcodeGeneration {
   int fan_percent_ = -1;       // -1: not set yet
 };
 
-// Travels only ever go below the layer's height towards a nonplanar path, so none goes lower
-// than the lowest nonplanar point; material under it cannot be in the way of any travel.
+// Travels only ever go below the layer's height towards a nonplanar path, or down to the
+// first layer of the next part of a sequential print (a layer lower than one before it), so
+// none goes lower than the lowest such point; material under it cannot be in the way.
 double lowest_travel_z(const std::vector<LayerToolpaths>& layers) {
   double lowest = std::numeric_limits<double>::infinity();
+  double highest_layer = -std::numeric_limits<double>::infinity();
   for (const LayerToolpaths& layer : layers) {
+    if (layer.z_mm < highest_layer) lowest = std::min(lowest, layer.z_mm - layer.height_mm);
+    highest_layer = std::max(highest_layer, layer.z_mm);
     for (const ExtrusionPath& path : layer.paths) {
       if (!path.nonplanar) continue;
       for (const Vec3& p : path.points) lowest = std::min(lowest, p.z());

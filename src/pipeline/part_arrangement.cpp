@@ -4,10 +4,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <memory>
 
 #include "nonplanar_slicer/common/error.hpp"
 #include "nonplanar_slicer/geometry/polygon_ops.hpp"
 #include "nonplanar_slicer/io/mesh_reader.hpp"
+#include "nonplanar_slicer/pipeline/sequential_print.hpp"
 #include "nonplanar_slicer/slicing/layers.hpp"
 #include "nonplanar_slicer/slicing/slice_mesh.hpp"
 
@@ -168,6 +170,10 @@ ArrangedParts arrange_parts(std::vector<JobPart> parts, const PrintConfig& confi
   }
   check_no_overlap(parts, result.bounds, config);
   result.mesh = merge_meshes(parts);
+  for (JobPart& part : parts) {
+    result.names.push_back(part.name);
+    result.placed.push_back(std::move(part.mesh));
+  }
   return result;
 }
 
@@ -188,9 +194,26 @@ SliceResult slice_parts(std::vector<JobPart> parts, const PrintConfig& config, c
   const std::size_t count = parts.size();
   report_progress(progress, {"place", 0.04, -1});
   ArrangedParts arranged = arrange_parts(std::move(parts), config);
-  SliceResult result = slicer.plan(std::move(arranged.mesh), progress);
+  SliceResult result;
+  if (config.sequential_printing && count > 1) {
+    std::shared_ptr<const PrinterModel> printer = slicer.printer();
+    if (!printer) {
+      if (config.printhead_urdf.empty()) {
+        throw InputError("sequential_printing needs the printer's URDF to judge the gantry, but printhead_urdf is "
+                         "empty; name one (e.g. urdf/ultimaker2.urdf) or set sequential_printing: false");
+      }
+      const std::string package_dir = default_package_dir();
+      printer = std::make_shared<PrinterModel>(
+          PrinterModel::from_urdf_file(printhead_urdf_path(config, package_dir), package_dir));
+    }
+    result = plan_sequential(arranged.placed, arranged.names, slicer, *printer, progress);
+    notes.push_back(std::to_string(count) + " parts printed one after the other; the printer's URDF head and gantry "
+                    "clear the parts printed before");
+  } else {
+    result = slicer.plan(std::move(arranged.mesh), progress);
+    notes.push_back(std::to_string(count) + " parts printed together, layer by layer");
+  }
   result.mesh_report = merged_report;
-  notes.push_back(std::to_string(count) + " parts printed together, layer by layer");
   result.notes.insert(result.notes.begin(), notes.begin(), notes.end());
   slicer.write_gcode(result, gcode_path, progress);
   result.slicing_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

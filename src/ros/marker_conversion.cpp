@@ -80,7 +80,9 @@ void AddRing(const nps::Polygon& ring, double z_m, visualization_msgs::Marker& m
 
 std::string FeatureNamespace(const nps::ExtrusionPath& path) {
   using nps::ExtrusionRole;
-  if (path.nonplanar) return path.role == ExtrusionRole::TopSolidInfill ? "nonplanar_top" : "nonplanar_solid";
+  if (path.nonplanar && path.role != ExtrusionRole::Ironing) {
+    return path.role == ExtrusionRole::TopSolidInfill ? "nonplanar_top" : "nonplanar_solid";
+  }
   switch (path.role) {
     case ExtrusionRole::ExternalPerimeter: return "external_perimeter";
     case ExtrusionRole::Perimeter: return "perimeter";

@@ -143,6 +143,9 @@ struct PrintConfig {
   bool center_on_bed = true;
   // Several parts in one job: the gap between parts arranged on the bed (those centred on it).
   double part_spacing_mm = 6.0;
+  // Prints the parts one after the other instead of together; the URDF printer (printhead_urdf)
+  // judges whether its head and gantry clear the parts printed before.
+  bool sequential_printing = false;
 
   // Resource limits (untrusted input)
   long max_facets = 20000000;

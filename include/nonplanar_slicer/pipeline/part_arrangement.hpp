@@ -26,6 +26,8 @@ Placement part_placement(const PrintConfig& config);
 struct ArrangedParts {
   TriangleMesh mesh;                 // every part where it prints, as one mesh
   std::vector<BoundingBox3> bounds;  // per part, after placement
+  std::vector<TriangleMesh> placed;  // per part, where it prints
+  std::vector<std::string> names;
 };
 
 // Places every part: those with center_on_bed are arranged left to right in rows,
@@ -48,7 +50,9 @@ SliceResult slice_files(const std::vector<std::string>& mesh_paths, const std::v
                         const std::string& package_dir = default_package_dir());
 
 // The same for parts already in memory (the ROS node's list of parts), with a slicer whose
-// config is config_for_arranged_mesh of 'config'.
+// config is config_for_arranged_mesh of 'config'. With sequential_printing the parts are
+// printed one after the other (plan_sequential), judged by the slicer's printer or, when it
+// has none, the one of printhead_urdf.
 SliceResult slice_parts(std::vector<JobPart> parts, const PrintConfig& config, const Slicer& slicer,
                         const std::string& gcode_path, const ProgressCallback& progress = {});
 

@@ -1,0 +1,24 @@
+// Sequential printing: several parts one after the other, each finished before the next starts.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "nonplanar_slicer/collision/printer_model.hpp"
+#include "nonplanar_slicer/common/progress.hpp"
+#include "nonplanar_slicer/pipeline/slicer.hpp"
+
+namespace nps {
+
+// Plans every part of 'placed' (meshes already where they print; 'names' for errors) alone with
+// 'slicer', in order, and joins the plans: the layers of the second part follow the last layer
+// of the first, and so on (only the first part has a skirt). Surface ids are renumbered so they
+// stay unique. Then 'printer' (the URDF printhead and gantry) is placed along the outer
+// perimeter of every layer of each part after the first, sampled at least every
+// 'check_every_mm' of height, and tested against the parts printed before it; a hit is an
+// InputError naming both parts, the link, the point and the height.
+SliceResult plan_sequential(const std::vector<TriangleMesh>& placed, const std::vector<std::string>& names,
+                            const Slicer& slicer, const PrinterModel& printer, const ProgressCallback& progress = {},
+                            double check_every_mm = 1.0);
+
+}  // namespace nps
