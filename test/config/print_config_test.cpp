@@ -87,8 +87,8 @@ TEST(PrintConfig, WrongTypesAreRejected) {
   EXPECT_MESSAGE_HAS(not_bool, "gap_fill = maybe is not true or false");
 
   const std::string bad_enum =
-      input_error_of([&] { apply_yaml(config, "infill_pattern: honeycomb\n", "p.yaml"); });
-  EXPECT_MESSAGE_HAS(bad_enum, "rectilinear | grid | concentric");
+      input_error_of([&] { apply_yaml(config, "infill_pattern: lightning\n", "p.yaml"); });
+  EXPECT_MESSAGE_HAS(bad_enum, "rectilinear | grid | concentric | gyroid | honeycomb");
 
   const std::string short_array =
       input_error_of([&] { apply_yaml(config, "bed_size_mm: [200]\n", "p.yaml"); });
