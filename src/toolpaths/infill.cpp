@@ -112,6 +112,47 @@ Polylines zig_zag(Polylines lines, const ExPolygons& area, coord_t spacing) {
   return out;
 }
 
+double distance(const Point& a, const Point& b) {
+  return std::hypot(static_cast<double>(a.X - b.X), static_cast<double>(a.Y - b.Y));
+}
+
+// Joins pieces of a pattern cut by the area's edge into longer chains: from the end of each
+// chain, on to the nearest end of a piece not yet used, when that link is at most 'max_link'
+// long and runs inside 'area' (along the edge, where the pieces were cut). Fewer pieces are
+// fewer travels and retractions.
+Polylines chain_pieces(Polylines pieces, const ExPolygons& area, double max_link) {
+  Polylines chains;
+  std::vector<bool> used(pieces.size(), false);
+  for (std::size_t start = 0; start < pieces.size(); ++start) {
+    if (used[start] || pieces[start].size() < 2) continue;
+    used[start] = true;
+    Polyline chain = std::move(pieces[start]);
+    for (;;) {
+      std::size_t best = pieces.size();
+      bool reversed = false;
+      double best_distance = max_link;
+      for (std::size_t j = 0; j < pieces.size(); ++j) {
+        if (used[j] || pieces[j].size() < 2) continue;
+        const double to_front = distance(chain.back(), pieces[j].front());
+        const double to_back = distance(chain.back(), pieces[j].back());
+        if (std::min(to_front, to_back) <= best_distance) {
+          best_distance = std::min(to_front, to_back);
+          best = j;
+          reversed = to_back < to_front;
+        }
+      }
+      if (best == pieces.size()) break;
+      Polyline& next = pieces[best];
+      if (reversed) std::reverse(next.begin(), next.end());
+      if (!link_inside(chain.back(), next.front(), area)) break;
+      used[best] = true;
+      chain.insert(chain.end(), next.begin(), next.end());
+    }
+    chains.push_back(std::move(chain));
+  }
+  return chains;
+}
+
 }  // namespace
 
 FillPaths fill_area(const ExPolygons& area, const FillOptions& options) {
@@ -143,8 +184,14 @@ FillPaths fill_area(const ExPolygons& area, const FillOptions& options) {
       const double inner_area = area_mm2(inner);
       if (inner_area <= 0.0) break;
       const double lattice_density = std::min(1.0, density * area_mm2(area) / inner_area);
+      // Gyroid pieces end where the edge cut them, next to the next piece: they are chained,
+      // with links of at most five solid lines (longer ones, at low density, would add more
+      // material along the edge than the density allows). Honeycomb pieces meet the zig-zags
+      // inside, not at their ends: they stay as they are.
+      const double max_link = std::min(1.5 * static_cast<double>(spacing), 5.0 * static_cast<double>(options.spacing));
       result.lines = options.pattern == InfillPattern::Gyroid
-                         ? gyroid_lines(inner, options.z_mm, lattice_density, options.spacing, options.angle_deg)
+                         ? chain_pieces(gyroid_lines(inner, options.z_mm, lattice_density, options.spacing, options.angle_deg),
+                                        area, max_link)
                          : honeycomb_lines(inner, lattice_density, options.spacing, options.angle_deg);
       break;
     }
