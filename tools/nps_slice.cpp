@@ -188,7 +188,8 @@ int main(int argc, char** argv) {
         paths.push_back(model.path);
         placements.push_back(nps::part_placement(own));
       }
-      result = nps::slice_files(paths, placements, config, args.output, progress);
+      result = nps::slice_files(paths, placements, config, args.output, progress, nps::default_package_dir(),
+                                args.volume_bt);
     }
     if (show_progress) std::fputs("\r\033[K", stderr);
     print_summary(result, args.output);

@@ -223,8 +223,9 @@ SliceResult slice_parts(std::vector<JobPart> parts, const PrintConfig& config, c
 
 SliceResult slice_files(const std::vector<std::string>& mesh_paths, const std::vector<Placement>& placements,
                         const PrintConfig& config, const std::string& gcode_path, const ProgressCallback& progress,
-                        const std::string& package_dir) {
+                        const std::string& package_dir, const std::string& volume_bt_path) {
   Slicer slicer(config_for_arranged_mesh(config), package_dir);
+  if (!volume_bt_path.empty()) slicer.save_printed_volume(volume_bt_path);
   MeshLimits limits;
   limits.max_facets = config.max_facets;
   limits.max_file_size_mb = config.max_file_size_mb;

@@ -47,7 +47,8 @@ PrintConfig config_for_arranged_mesh(PrintConfig config);
 SliceResult slice_files(const std::vector<std::string>& mesh_paths, const std::vector<Placement>& placements,
                         const PrintConfig& config, const std::string& gcode_path,
                         const ProgressCallback& progress = {},
-                        const std::string& package_dir = default_package_dir());
+                        const std::string& package_dir = default_package_dir(),
+                        const std::string& volume_bt_path = "");
 
 // The same for parts already in memory (the ROS node's list of parts), with a slicer whose
 // config is config_for_arranged_mesh of 'config'. With sequential_printing the parts are
