@@ -68,23 +68,24 @@ std::vector<LayerToolpaths> gantry_check_layers(const std::vector<SliceResult>& 
   double next_z = -1.0;
   const std::vector<LayerToolpaths>& own = parts[k].toolpaths;
   for (std::size_t i = 0; i < own.size(); ++i) {
-    const bool last = i + 1 == own.size();
-    if (own[i].z_mm < next_z && !last) continue;
-    next_z = own[i].z_mm + every_mm;
+    // The outer perimeters every 'every_mm' of height (and at the top); the nonplanar shells,
+    // which reach the part's top surface, at every layer.
+    const bool sampled = own[i].z_mm >= next_z || i + 1 == own.size();
+    if (sampled) next_z = own[i].z_mm + every_mm;
     LayerToolpaths probe;
     probe.index = own[i].index;
     probe.z_mm = own[i].z_mm;
     probe.height_mm = own[i].height_mm;
     for (const ExtrusionPath& path : own[i].paths) {
-      if (path.role != ExtrusionRole::ExternalPerimeter && path.role != ExtrusionRole::Skirt) continue;
+      const bool outline = path.role == ExtrusionRole::ExternalPerimeter || path.role == ExtrusionRole::Skirt;
+      if (!path.nonplanar && !(sampled && outline)) continue;
       ExtrusionPath tested = path;
-      tested.role = ExtrusionRole::ExternalPerimeter;
       tested.nonplanar = true;
       tested.surface_id = static_cast<int>(k);
       tested.width_mm = 0.0;  // adds no material: only the other parts are obstacles
       probe.paths.push_back(std::move(tested));
     }
-    layers.push_back(std::move(probe));
+    if (!probe.paths.empty()) layers.push_back(std::move(probe));
   }
   return layers;
 }

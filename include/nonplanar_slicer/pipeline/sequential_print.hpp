@@ -14,9 +14,9 @@ namespace nps {
 // 'slicer', in order, and joins the plans: the layers of the second part follow the last layer
 // of the first, and so on (only the first part has a skirt). Surface ids are renumbered so they
 // stay unique. Then 'printer' (the URDF printhead and gantry) is placed along the outer
-// perimeter of every layer of each part after the first, sampled at least every
-// 'check_every_mm' of height, and tested against the parts printed before it; a hit is an
-// InputError naming both parts, the link, the point and the height.
+// perimeters of each part after the first, at layers at most 'check_every_mm' apart in height,
+// and along all its nonplanar shells, and tested against the parts printed before it; a hit is
+// an InputError naming both parts, the link, the point and the height.
 SliceResult plan_sequential(const std::vector<TriangleMesh>& placed, const std::vector<std::string>& names,
                             const Slicer& slicer, const PrinterModel& printer, const ProgressCallback& progress = {},
                             double check_every_mm = 1.0);
