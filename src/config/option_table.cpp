@@ -42,6 +42,10 @@ std::vector<OptionSpec> build_option_table() {
       NPS_OPTION(infill_angle_deg, -360.0, 360.0),
       NPS_OPTION(infill_overlap_percent, 0.0, 100.0),
       NPS_TEXT_OPTION(seam_position),
+      NPS_TEXT_OPTION(ironing),
+      NPS_OPTION(ironing_flow_percent, 0.0, 100.0),
+      NPS_OPTION(ironing_spacing_mm, 0.01, 2.0),
+      NPS_OPTION(ironing_speed_mm_s, 1.0, 1000.0),
       NPS_OPTION(resolution_mm, 0.0, 1.0),
       // Skirt and brim
       NPS_OPTION(skirts, 0, 100),
@@ -69,7 +73,11 @@ std::vector<OptionSpec> build_option_table() {
       NPS_OPTION(bed_temperature_c, 0, 150),
       NPS_OPTION(first_layer_bed_temperature_c, 0, 150),
       NPS_OPTION(fan_speed_percent, 0, 100),
-      NPS_OPTION(fan_start_layer, 1, 1000000),
+      NPS_OPTION(disable_fan_first_layers, 0, 1000000),
+      NPS_OPTION(min_layer_time_s, 0.0, 3600.0),
+      NPS_OPTION(min_print_speed_mm_s, 0.1, 1000.0),
+      NPS_OPTION(max_fan_speed_percent, 0, 100),
+      NPS_OPTION(fan_below_layer_time_s, 0.0, 3600.0),
       // G-code
       NPS_TEXT_OPTION(use_relative_e_distances),
       NPS_TEXT_OPTION(start_gcode),
@@ -92,6 +100,8 @@ std::vector<OptionSpec> build_option_table() {
       NPS_OPTION(rotation_deg, -360.0, 360.0),
       NPS_OPTION(translation_mm, -10000.0, 10000.0),
       NPS_TEXT_OPTION(center_on_bed),
+      NPS_OPTION(part_spacing_mm, 0.0, 1000.0),
+      NPS_TEXT_OPTION(sequential_printing),
       NPS_TEXT_OPTION(nonplanar_layers),
       NPS_OPTION(nonplanar_max_angle_deg, 0.5, 60.0),
       NPS_OPTION(nonplanar_max_height_mm, 0.1, 100.0),
@@ -148,13 +158,19 @@ std::string format_array(const double* values, std::size_t count) {
 
 template <>
 const std::vector<std::string>& enum_names<InfillPattern>() {
-  static const std::vector<std::string> names = {"rectilinear", "grid", "concentric"};
+  static const std::vector<std::string> names = {"rectilinear", "grid", "concentric", "gyroid", "honeycomb"};
   return names;
 }
 
 template <>
 const std::vector<std::string>& enum_names<SeamPosition>() {
   static const std::vector<std::string> names = {"nearest", "aligned", "rear"};
+  return names;
+}
+
+template <>
+const std::vector<std::string>& enum_names<IroningType>() {
+  static const std::vector<std::string> names = {"off", "top", "topmost"};
   return names;
 }
 

@@ -82,7 +82,9 @@ void AddRing(const nps::Polygon& ring, double z_m, visualization_msgs::Marker& m
 
 std::string FeatureNamespace(const nps::ExtrusionPath& path) {
   using nps::ExtrusionRole;
-  if (path.nonplanar) return path.role == ExtrusionRole::TopSolidInfill ? "nonplanar_top" : "nonplanar_solid";
+  if (path.nonplanar && path.role != ExtrusionRole::Ironing) {
+    return path.role == ExtrusionRole::TopSolidInfill ? "nonplanar_top" : "nonplanar_solid";
+  }
   switch (path.role) {
     case ExtrusionRole::ExternalPerimeter: return "external_perimeter";
     case ExtrusionRole::Perimeter: return "perimeter";
@@ -93,6 +95,7 @@ std::string FeatureNamespace(const nps::ExtrusionPath& path) {
     case ExtrusionRole::TopSolidInfill: return "top";
     case ExtrusionRole::Skirt:
     case ExtrusionRole::Brim: return "skirt_brim";
+    case ExtrusionRole::Ironing: return "ironing";
   }
   return "perimeter";
 }

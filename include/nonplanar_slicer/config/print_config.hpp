@@ -7,8 +7,14 @@
 
 namespace nps {
 
-enum class InfillPattern { Rectilinear, Grid, Concentric };
+// Sparse infill. Honeycomb is the hexagonal (2D) one, the same cells in every layer; gyroid is
+// the 3D gyroid cut at each layer's height.
+enum class InfillPattern { Rectilinear, Grid, Concentric, Gyroid, Honeycomb };
 enum class SeamPosition { Nearest, Aligned, Rear };
+// Ironing: a second pass over top surfaces with little flow. Top: every top surface (and the
+// top shell of every nonplanar surface, along the surface); topmost: only top areas with
+// nothing of the part above them anywhere (seen from straight above), and the nonplanar tops.
+enum class IroningType { Off, Top, Topmost };
 // Which printhead model judges the nonplanar surfaces: the thesis's cone (2D, per layer), the
 // URDF head in FCL against an OctoMap of the printed volume, or both (the cone first).
 enum class CollisionModel { Cone, Urdf, Both };
@@ -42,6 +48,10 @@ struct PrintConfig {
   double infill_angle_deg = 45.0;          // rectilinear alternates this and +90 per layer
   double infill_overlap_percent = 15.0;    // of extrusion width, infill into the perimeters
   SeamPosition seam_position = SeamPosition::Aligned;
+  IroningType ironing = IroningType::Off;
+  double ironing_flow_percent = 15.0;  // of a solid layer's volume over the ironed area
+  double ironing_spacing_mm = 0.1;     // between ironing lines
+  double ironing_speed_mm_s = 15.0;
   double resolution_mm = 0.0125;           // Douglas-Peucker tolerance
 
   // Skirt and brim
@@ -72,8 +82,17 @@ struct PrintConfig {
   int first_layer_temperature_c = 215;
   int bed_temperature_c = 60;
   int first_layer_bed_temperature_c = 60;
-  int fan_speed_percent = 100;
-  int fan_start_layer = 2;  // 1-based layer from which the fan runs
+  int fan_speed_percent = 100;      // the fan for layers that take long enough
+  int disable_fan_first_layers = 1;  // the fan stays off for this many layers (bed adhesion)
+  // Cooling of short layers (PrusaSlicer's meaning): a layer estimated to take less than
+  // min_layer_time_s has all its extrusions slowed by one factor so it takes that long, none
+  // below min_print_speed_mm_s (0: no slow-down). The fan rises linearly from
+  // fan_speed_percent, at fan_below_layer_time_s, to max_fan_speed_percent at min_layer_time_s
+  // and below, judged on the layer's time before the slow-down (0: a fixed fan).
+  double min_layer_time_s = 0.0;
+  double min_print_speed_mm_s = 10.0;
+  int max_fan_speed_percent = 100;
+  double fan_below_layer_time_s = 0.0;
 
   // G-code
   bool use_relative_e_distances = false;
@@ -122,6 +141,11 @@ struct PrintConfig {
   std::array<double, 3> rotation_deg = {0.0, 0.0, 0.0};  // about X, then Y, then Z
   std::array<double, 3> translation_mm = {0.0, 0.0, 0.0};  // used when center_on_bed is false
   bool center_on_bed = true;
+  // Several parts in one job: the gap between parts arranged on the bed (those centred on it).
+  double part_spacing_mm = 6.0;
+  // Prints the parts one after the other instead of together; the URDF printer (printhead_urdf)
+  // judges whether its head and gantry clear the parts printed before.
+  bool sequential_printing = false;
 
   // Resource limits (untrusted input)
   long max_facets = 20000000;
