@@ -27,7 +27,8 @@ std::vector<CandidateSurface> find_candidate_surfaces(const TriangleMesh& mesh, 
   for (std::size_t f = 0; f < mesh.facet_count(); ++f) {
     if (!upward[f]) continue;
     for (int e = 0; e < 3; ++e) {
-      const int u = mesh.facets[f][static_cast<std::size_t>(e)], v = mesh.facets[f][static_cast<std::size_t>((e + 1) % 3)];
+      const int u = mesh.facets[f][static_cast<std::size_t>(e)],
+                v = mesh.facets[f][static_cast<std::size_t>((e + 1) % 3)];
       const auto key = std::minmax(u, v);
       const auto [it, inserted] = first_facet_of_edge.emplace(key, f);
       if (!inserted) parent[root_of(parent, f)] = root_of(parent, it->second);
@@ -47,13 +48,17 @@ std::vector<CandidateSurface> find_candidate_surfaces(const TriangleMesh& mesh, 
   }
   std::vector<CandidateSurface> out;
   for (auto& [root, s] : groups) {
-    if (s.z_max - s.z_min < rules.flat_below_mm) s.rejected_because = "flat";
-    else if (s.z_max - s.z_min > rules.max_height_mm) s.rejected_because = "too tall";
-    else if (s.area_mm2 < rules.min_area_mm2) s.rejected_because = "too small";
+    if (s.z_max - s.z_min < rules.flat_below_mm)
+      s.rejected_because = "flat";
+    else if (s.z_max - s.z_min > rules.max_height_mm)
+      s.rejected_because = "too tall";
+    else if (s.area_mm2 < rules.min_area_mm2)
+      s.rejected_because = "too small";
     s.candidate = s.rejected_because.empty();
     out.push_back(std::move(s));
   }
-  std::sort(out.begin(), out.end(), [](const CandidateSurface& x, const CandidateSurface& y) { return x.area_mm2 > y.area_mm2; });
+  std::sort(out.begin(), out.end(),
+            [](const CandidateSurface& x, const CandidateSurface& y) { return x.area_mm2 > y.area_mm2; });
   return out;
 }
 

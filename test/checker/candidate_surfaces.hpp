@@ -14,7 +14,7 @@ struct CandidateSurface {
   double area_mm2 = 0.0;  // projected on the bed
   double z_min = 0.0, z_max = 0.0;
   double max_slope_deg = 0.0;
-  bool candidate = false;  // passed the rules
+  bool candidate = false;        // passed the rules
   std::string rejected_because;  // "flat", "too tall", "too small" when not a candidate
 };
 

@@ -39,12 +39,12 @@ struct CheckOptions {
   Cone cone;
   LayerPlan layers;
   SurfaceRules surfaces;
-  double cell_mm = 0.1;             // height field of deposited material
-  double sample_step_mm = 0.1;      // cone test along every move
-  double default_width_mm = 0.45;   // bead width until a ;WIDTH: comment says otherwise
-  double reach_grid_mm = 0.2;       // grid of surface points the brute-force reachability tests
-  double min_penetration_mm = 1e-3; // deeper contacts are collisions (float noise stays below)
-  double kept_margin_mm = 0.15;     // a depth-0 bead keeps the area this far beyond its half width
+  double cell_mm = 0.1;              // height field of deposited material
+  double sample_step_mm = 0.1;       // cone test along every move
+  double default_width_mm = 0.45;    // bead width until a ;WIDTH: comment says otherwise
+  double reach_grid_mm = 0.2;        // grid of surface points the brute-force reachability tests
+  double min_penetration_mm = 1e-3;  // deeper contacts are collisions (float noise stays below)
+  double kept_margin_mm = 0.15;      // a depth-0 bead keeps the area this far beyond its half width
 };
 
 // The options 'config' prints with (cone, tip zone, layers, surface rules, line width).

@@ -18,7 +18,8 @@ double number(const std::string& text, int line, const std::string& what) {
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
   if (text.empty() || end == text.c_str() || *end != '\0' || !std::isfinite(v))
-    throw std::invalid_argument("G-code line " + std::to_string(line) + ": " + what + " '" + text + "' is not a finite number");
+    throw std::invalid_argument("G-code line " + std::to_string(line) + ": " + what + " '" + text +
+                                "' is not a finite number");
   return v;
 }
 
@@ -60,7 +61,9 @@ void read_comment(const std::string& comment, int line, ReaderState& s, MoveList
     std::string w1, id, w2, depth;
     words >> w1 >> id >> w2 >> depth;
     if (w1 != "surface" || w2 != "depth")
-      throw std::invalid_argument("G-code line " + std::to_string(line) + ": expected ';NONPLANAR:surface <id> depth <mm>' or ';NONPLANAR:none', got ';" + comment + "'");
+      throw std::invalid_argument("G-code line " + std::to_string(line) +
+                                  ": expected ';NONPLANAR:surface <id> depth <mm>' or ';NONPLANAR:none', got ';" +
+                                  comment + "'");
     s.surface = static_cast<int>(number(id, line, "surface id"));
     s.depth = number(depth, line, "depth");
   }
@@ -132,8 +135,10 @@ MoveList read_moves(const std::string& gcode, double default_width_mm) {
     ++line;
     const std::size_t semicolon = raw.find(';');
     const std::string code = trim(raw.substr(0, semicolon));
-    if (!code.empty()) read_command(code, line, s, out);
-    else if (semicolon != std::string::npos) read_comment(trim(raw.substr(semicolon + 1)), line, s, out);
+    if (!code.empty())
+      read_command(code, line, s, out);
+    else if (semicolon != std::string::npos)
+      read_comment(trim(raw.substr(semicolon + 1)), line, s, out);
   }
   return out;
 }

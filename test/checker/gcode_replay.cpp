@@ -86,12 +86,14 @@ Replay replay_moves(const MoveList& moves, const CheckOptions& o, const GridFram
     const int steps = std::max(1, static_cast<int>(std::ceil(reach / o.sample_step_mm)));
     Collision worst;
     // No sample of a move that stays at or above all material can meet any (planar layers, lifts).
-    const bool clear_above = static_cast<double>(r.printed.highest()) - std::min(m.from.z(), m.to.z()) <= o.min_penetration_mm;
+    const bool clear_above =
+        static_cast<double>(r.printed.highest()) - std::min(m.from.z(), m.to.z()) <= o.min_penetration_mm;
     if (clear_above) r.samples += static_cast<std::size_t>(steps + (first ? 1 : 0));
     for (int k = first ? 0 : 1; !clear_above && k <= steps; ++k) {
       const Vec3 tip = m.from + (m.to - m.from) * (static_cast<double>(k) / steps);
       ++r.samples;
-      const ConeContact c = r.printed.deepest_in_cone(tip, o.cone, std::max(o.min_penetration_mm, worst.penetration_mm));
+      const ConeContact c =
+          r.printed.deepest_in_cone(tip, o.cone, std::max(o.min_penetration_mm, worst.penetration_mm));
       if (!c.hit) continue;
       worst.penetration_mm = c.penetration_mm;
       worst.tip = tip;

@@ -13,27 +13,27 @@ namespace nps::check {
 
 // One move whose cone met material deposited before it (its deepest sample).
 struct Collision {
-  int line = 0;             // G-code line of the move
-  bool travel = false;      // false: an extrusion
-  Vec3 tip = Vec3::Zero();  // nozzle tip at the deepest sample
+  int line = 0;                 // G-code line of the move
+  bool travel = false;          // false: an extrusion
+  Vec3 tip = Vec3::Zero();      // nozzle tip at the deepest sample
   Vec3 contact = Vec3::Zero();  // the material cell (centre, top) deepest in the cone
   double penetration_mm = 0.0;  // material top (capped at the cone top) above the cone surface
   double horizontal_mm = 0.0;   // how far the contact lies inside the cone horizontally
   int contact_line = 0;         // G-code line of the bead that put the contact's top there
   int move_surface = -1;        // the move's ;NONPLANAR: surface (-1 planar)
   double move_depth_mm = 0.0;
-  int contact_surface = -1;     // the contact bead's surface (-1 planar)
-  std::string role;             // the move's ;TYPE:
+  int contact_surface = -1;  // the contact bead's surface (-1 planar)
+  std::string role;          // the move's ;TYPE:
 
   std::string describe() const;
 };
 
 struct Replay {
   explicit Replay(const GridFrame& frame) : printed(frame) {}
-  HeightField printed;                // final top of deposited material
-  std::vector<int> top_line;          // per cell: line of the bead that set its top (0: none)
-  std::vector<int> top_surface;       // per cell: that bead's surface (-1 planar or none)
-  std::vector<int> visible_surface;   // per cell: surface of the last depth-0 bead over it (-1 none)
+  HeightField printed;               // final top of deposited material
+  std::vector<int> top_line;         // per cell: line of the bead that set its top (0: none)
+  std::vector<int> top_surface;      // per cell: that bead's surface (-1 planar or none)
+  std::vector<int> visible_surface;  // per cell: surface of the last depth-0 bead over it (-1 none)
   // The same within CheckOptions::kept_margin_mm more: the area printed as a top shell, with the
   // slivers between beads that meet at a slant closed.
   std::vector<int> kept_surface;

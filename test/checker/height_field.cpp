@@ -18,7 +18,9 @@ GridFrame GridFrame::covering(const Vec2& lo, const Vec2& hi, double margin_mm, 
   const Vec2 span = hi - lo + Vec2::Constant(2.0 * margin_mm);
   f.nx = static_cast<int>(std::ceil(span.x() / cell_mm)) + 1;
   f.ny = static_cast<int>(std::ceil(span.y() / cell_mm)) + 1;
-  if (static_cast<double>(f.nx) * f.ny > 2.0e8) throw std::invalid_argument("grid of " + std::to_string(f.nx) + " x " + std::to_string(f.ny) + " cells is too large");
+  if (static_cast<double>(f.nx) * f.ny > 2.0e8)
+    throw std::invalid_argument("grid of " + std::to_string(f.nx) + " x " + std::to_string(f.ny) +
+                                " cells is too large");
   return f;
 }
 
@@ -50,7 +52,8 @@ bool HeightField::raise(int ix, int iy, double z) {
   for (std::size_t k = 1; k < levels_.size(); ++k) {
     ix /= 4;
     iy /= 4;
-    float& block = levels_[k][static_cast<std::size_t>(iy) * static_cast<std::size_t>(level_nx_[k]) + static_cast<std::size_t>(ix)];
+    float& block = levels_[k][static_cast<std::size_t>(iy) * static_cast<std::size_t>(level_nx_[k]) +
+                              static_cast<std::size_t>(ix)];
     if (value <= block) break;
     block = value;
   }
@@ -70,8 +73,10 @@ void HeightField::rebuild_above(int level) {
     std::fill(levels_[k].begin(), levels_[k].end(), kEmpty);
     for (int y = 0; y < level_ny_[k - 1]; ++y)
       for (int x = 0; x < level_nx_[k - 1]; ++x) {
-        const float v = levels_[k - 1][static_cast<std::size_t>(y) * static_cast<std::size_t>(level_nx_[k - 1]) + static_cast<std::size_t>(x)];
-        float& block = levels_[k][static_cast<std::size_t>(y / 4) * static_cast<std::size_t>(level_nx_[k]) + static_cast<std::size_t>(x / 4)];
+        const float v = levels_[k - 1][static_cast<std::size_t>(y) * static_cast<std::size_t>(level_nx_[k - 1]) +
+                                       static_cast<std::size_t>(x)];
+        float& block = levels_[k][static_cast<std::size_t>(y / 4) * static_cast<std::size_t>(level_nx_[k]) +
+                                  static_cast<std::size_t>(x / 4)];
         block = std::max(block, v);
       }
   }
@@ -85,7 +90,8 @@ struct HeightField::Query {
 
 void HeightField::descend(Query& q, int level, int bx, int by) const {
   const std::size_t k = static_cast<std::size_t>(level);
-  const float top = levels_[k][static_cast<std::size_t>(by) * static_cast<std::size_t>(level_nx_[k]) + static_cast<std::size_t>(bx)];
+  const float top =
+      levels_[k][static_cast<std::size_t>(by) * static_cast<std::size_t>(level_nx_[k]) + static_cast<std::size_t>(bx)];
   if (top == kEmpty) return;
   const double dz = static_cast<double>(top) - q.tip.z();
   const double floor_pen = std::max(q.min_penetration, q.best.penetration_mm);
@@ -98,7 +104,8 @@ void HeightField::descend(Query& q, int level, int bx, int by) const {
   const Vec2 nearest = p.cwiseMax(lo).cwiseMin(hi);
   const double r_min = (nearest - p).norm();
   if (std::min(dz, q.height) - r_min * q.tan_angle <= floor_pen) return;
-  const Vec2 far_corner((p.x() - lo.x() > hi.x() - p.x()) ? lo.x() : hi.x(), (p.y() - lo.y() > hi.y() - p.y()) ? lo.y() : hi.y());
+  const Vec2 far_corner((p.x() - lo.x() > hi.x() - p.x()) ? lo.x() : hi.x(),
+                        (p.y() - lo.y() > hi.y() - p.y()) ? lo.y() : hi.y());
   if (dz <= q.tip_clearance && (far_corner - p).norm() <= q.tip_radius) return;  // all within the tip zone
   if (level == 0) {
     const double penetration = std::min(dz, q.height) - r_min * q.tan_angle;
@@ -116,10 +123,12 @@ void HeightField::descend(Query& q, int level, int bx, int by) const {
   const int child_span = span / 4;
   for (int y = cy0; y < std::min(cy0 + 4, level_ny_[c]); ++y)
     for (int x = cx0; x < std::min(cx0 + 4, level_nx_[c]); ++x) {
-      const float v = levels_[c][static_cast<std::size_t>(y) * static_cast<std::size_t>(level_nx_[c]) + static_cast<std::size_t>(x)];
+      const float v = levels_[c][static_cast<std::size_t>(y) * static_cast<std::size_t>(level_nx_[c]) +
+                                 static_cast<std::size_t>(x)];
       if (v == kEmpty) continue;
       const Vec2 clo = frame_.centre(x * child_span, y * child_span);
-      const Vec2 chi = frame_.centre(std::min(frame_.nx - 1, (x + 1) * child_span - 1), std::min(frame_.ny - 1, (y + 1) * child_span - 1));
+      const Vec2 chi = frame_.centre(std::min(frame_.nx - 1, (x + 1) * child_span - 1),
+                                     std::min(frame_.ny - 1, (y + 1) * child_span - 1));
       const double r = (p.cwiseMax(clo).cwiseMin(chi) - p).norm();
       const double bound = std::min(static_cast<double>(v) - q.tip.z(), q.height) - r * q.tan_angle;
       if (bound > floor_pen) order[static_cast<std::size_t>(n++)] = {bound, y * 65536 + x};
@@ -127,7 +136,8 @@ void HeightField::descend(Query& q, int level, int bx, int by) const {
   std::sort(order.begin(), order.begin() + n, [](const auto& a, const auto& b) { return a.first > b.first; });
   for (int i = 0; i < n; ++i) {
     if (order[static_cast<std::size_t>(i)].first <= std::max(q.min_penetration, q.best.penetration_mm)) break;
-    descend(q, level - 1, order[static_cast<std::size_t>(i)].second % 65536, order[static_cast<std::size_t>(i)].second / 65536);
+    descend(q, level - 1, order[static_cast<std::size_t>(i)].second % 65536,
+            order[static_cast<std::size_t>(i)].second / 65536);
   }
 }
 

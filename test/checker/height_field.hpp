@@ -20,9 +20,14 @@ struct GridFrame {
   // The cells covering 'lo'..'hi' widened by 'margin_mm' on every side.
   static GridFrame covering(const Vec2& lo, const Vec2& hi, double margin_mm, double cell_mm);
   std::size_t cell_count() const { return static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny); }
-  std::size_t index(int ix, int iy) const { return static_cast<std::size_t>(iy) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(ix); }
+  std::size_t index(int ix, int iy) const {
+    return static_cast<std::size_t>(iy) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(ix);
+  }
   Vec2 centre(int ix, int iy) const { return origin + Vec2(ix + 0.5, iy + 0.5) * cell_mm; }
-  Vec2 centre(std::size_t cell) const { return centre(static_cast<int>(cell % static_cast<std::size_t>(nx)), static_cast<int>(cell / static_cast<std::size_t>(nx))); }
+  Vec2 centre(std::size_t cell) const {
+    return centre(static_cast<int>(cell % static_cast<std::size_t>(nx)),
+                  static_cast<int>(cell / static_cast<std::size_t>(nx)));
+  }
   double cell_area_mm2() const { return cell_mm * cell_mm; }
   // The cell range whose centres may lie in [lo, hi] (clamped to the grid; empty when lo > hi).
   void cell_range(const Vec2& lo, const Vec2& hi, int& ix0, int& iy0, int& ix1, int& iy1) const;

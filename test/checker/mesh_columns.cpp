@@ -37,7 +37,8 @@ void for_each_cell_in(const TriangleMesh& mesh, std::size_t f, const GridFrame& 
 MeshColumns::MeshColumns(const TriangleMesh& mesh, const GridFrame& frame) : frame_(frame) {
   std::vector<std::size_t> count(frame.cell_count() + 1, 0);
   for (std::size_t f = 0; f < mesh.facet_count(); ++f)
-    if (std::abs(mesh.facet_normals[f].z()) > 1e-9) for_each_cell_in(mesh, f, frame, [&](std::size_t cell, double) { ++count[cell]; });
+    if (std::abs(mesh.facet_normals[f].z()) > 1e-9)
+      for_each_cell_in(mesh, f, frame, [&](std::size_t cell, double) { ++count[cell]; });
   begin_.assign(frame.cell_count() + 1, 0);
   for (std::size_t c = 0; c < frame.cell_count(); ++c) begin_[c + 1] = begin_[c] + count[c];
   crossings_.resize(begin_.back());
@@ -50,7 +51,8 @@ MeshColumns::MeshColumns(const TriangleMesh& mesh, const GridFrame& frame) : fra
       });
   }
   for (std::size_t c = 0; c < frame.cell_count(); ++c)
-    std::sort(crossings_.begin() + static_cast<std::ptrdiff_t>(begin_[c]), crossings_.begin() + static_cast<std::ptrdiff_t>(begin_[c + 1]),
+    std::sort(crossings_.begin() + static_cast<std::ptrdiff_t>(begin_[c]),
+              crossings_.begin() + static_cast<std::ptrdiff_t>(begin_[c + 1]),
               [](const Crossing& x, const Crossing& y) { return x.z > y.z; });
 }
 
@@ -64,7 +66,8 @@ double MeshColumns::top_normal_z(std::size_t cell) const {
 
 bool MeshColumns::inside(std::size_t cell, double z) const {
   int winding = 0;
-  for (std::size_t i = begin_[cell]; i < begin_[cell + 1] && crossings_[i].z > z; ++i) winding += crossings_[i].normal_z > 0 ? 1 : -1;
+  for (std::size_t i = begin_[cell]; i < begin_[cell + 1] && crossings_[i].z > z; ++i)
+    winding += crossings_[i].normal_z > 0 ? 1 : -1;
   return winding > 0;
 }
 
@@ -83,7 +86,9 @@ float MeshColumns::planar_top(std::size_t cell, const LayerPlan& layers, int hom
     // Inside from 'z' up to 'interval_top'.
     const double hi = std::min(interval_top, mid(home));
     int j = home;
-    if (hi < mid(home)) j = std::min(home, std::max(0, static_cast<int>(std::floor((hi - layers.first_layer_height_mm) / layers.layer_height_mm + 0.5))));
+    if (hi < mid(home))
+      j = std::min(home, std::max(0, static_cast<int>(std::floor(
+                                         (hi - layers.first_layer_height_mm) / layers.layer_height_mm + 0.5))));
     while (j >= 0 && mid(j) > hi) --j;
     if (j >= 0 && mid(j) >= z) return static_cast<float>(layers.top_of(j));
   }

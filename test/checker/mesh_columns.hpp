@@ -32,7 +32,7 @@ class MeshColumns {
     float normal_z;  // > 0: entering when going down
   };
   GridFrame frame_;
-  std::vector<std::size_t> begin_;     // crossings of cell c: [begin_[c], begin_[c + 1]), highest first
+  std::vector<std::size_t> begin_;  // crossings of cell c: [begin_[c], begin_[c + 1]), highest first
   std::vector<Crossing> crossings_;
 };
 

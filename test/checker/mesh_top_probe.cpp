@@ -20,20 +20,27 @@ MeshTopProbe::MeshTopProbe(const TriangleMesh& mesh, double bin_mm) : mesh_(mesh
       lo = lo.cwiseMin(mesh.corner(f, k).head<2>());
       hi = hi.cwiseMax(mesh.corner(f, k).head<2>());
     }
-    const int x0 = std::max(0, static_cast<int>((lo.x() - origin_.x()) / bin_mm)), x1 = std::min(nx_ - 1, static_cast<int>((hi.x() - origin_.x()) / bin_mm));
-    const int y0 = std::max(0, static_cast<int>((lo.y() - origin_.y()) / bin_mm)), y1 = std::min(ny_ - 1, static_cast<int>((hi.y() - origin_.y()) / bin_mm));
+    const int x0 = std::max(0, static_cast<int>((lo.x() - origin_.x()) / bin_mm)),
+              x1 = std::min(nx_ - 1, static_cast<int>((hi.x() - origin_.x()) / bin_mm));
+    const int y0 = std::max(0, static_cast<int>((lo.y() - origin_.y()) / bin_mm)),
+              y1 = std::min(ny_ - 1, static_cast<int>((hi.y() - origin_.y()) / bin_mm));
     for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x) bins_[static_cast<std::size_t>(y) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(x)].push_back(f);
+      for (int x = x0; x <= x1; ++x)
+        bins_[static_cast<std::size_t>(y) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(x)].push_back(f);
   }
 }
 
 double MeshTopProbe::top(const Vec2& xy) const {
-  const int x = static_cast<int>(std::floor((xy.x() - origin_.x()) / bin_mm_)), y = static_cast<int>(std::floor((xy.y() - origin_.y()) / bin_mm_));
+  const int x = static_cast<int>(std::floor((xy.x() - origin_.x()) / bin_mm_)),
+            y = static_cast<int>(std::floor((xy.y() - origin_.y()) / bin_mm_));
   double best = -std::numeric_limits<double>::infinity();
   if (x >= 0 && y >= 0 && x < nx_ && y < ny_)
-    for (std::size_t f : bins_[static_cast<std::size_t>(y) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(x)]) {
+    for (std::size_t f :
+         bins_[static_cast<std::size_t>(y) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(x)]) {
       const Vec3 a = mesh_.corner(f, 0), b = mesh_.corner(f, 1), c = mesh_.corner(f, 2);
-      const auto edge = [&](const Vec3& o, const Vec3& u) { return (u.x() - o.x()) * (xy.y() - o.y()) - (u.y() - o.y()) * (xy.x() - o.x()); };
+      const auto edge = [&](const Vec3& o, const Vec3& u) {
+        return (u.x() - o.x()) * (xy.y() - o.y()) - (u.y() - o.y()) * (xy.x() - o.x());
+      };
       const double full = (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
       if (std::abs(full) < 1e-14) continue;
       const double l0 = edge(b, c) / full, l1 = edge(c, a) / full, l2 = edge(a, b) / full;

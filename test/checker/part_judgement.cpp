@@ -1,8 +1,6 @@
 // Top error, kept area and brute-force reachability, measured on the replay's height field and the mesh's columns.
 #include "checker/part_judgement.hpp"
 
-#include "checker/mesh_top_probe.hpp"
-
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -10,6 +8,8 @@
 #include <cmath>
 #include <map>
 #include <sstream>
+
+#include "checker/mesh_top_probe.hpp"
 
 namespace nps::check {
 namespace {
@@ -34,8 +34,8 @@ std::vector<std::pair<std::size_t, double>> surface_points(const TriangleMesh& m
     const double full = (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
     if (std::abs(full) < 1e-14) continue;
     int ix0, iy0, ix1, iy1;
-    frame.cell_range(a.head<2>().cwiseMin(b.head<2>()).cwiseMin(c.head<2>()), a.head<2>().cwiseMax(b.head<2>()).cwiseMax(c.head<2>()),
-                     ix0, iy0, ix1, iy1);
+    frame.cell_range(a.head<2>().cwiseMin(b.head<2>()).cwiseMin(c.head<2>()),
+                     a.head<2>().cwiseMax(b.head<2>()).cwiseMax(c.head<2>()), ix0, iy0, ix1, iy1);
     ix0 += (stride - ix0 % stride) % stride;
     iy0 += (stride - iy0 % stride) % stride;
     const auto edge = [](const Vec3& o, const Vec3& u, const Vec2& p) {
@@ -54,11 +54,13 @@ std::vector<std::pair<std::size_t, double>> surface_points(const TriangleMesh& m
   return {highest.begin(), highest.end()};
 }
 
-std::vector<bool> reachable_points(const MeshColumns& columns, const std::vector<std::pair<std::size_t, double>>& points,
-                                   int home, const CheckOptions& o) {
+std::vector<bool> reachable_points(const MeshColumns& columns,
+                                   const std::vector<std::pair<std::size_t, double>>& points, int home,
+                                   const CheckOptions& o) {
   const GridFrame& frame = columns.frame();
   std::vector<float> material(frame.cell_count());
-  tbb::parallel_for(std::size_t(0), frame.cell_count(), [&](std::size_t c) { material[c] = columns.planar_top(c, o.layers, home); });
+  tbb::parallel_for(std::size_t(0), frame.cell_count(),
+                    [&](std::size_t c) { material[c] = columns.planar_top(c, o.layers, home); });
   HeightField field(frame);
   field.assign(material);
   std::vector<char> clear(points.size());
@@ -97,7 +99,8 @@ Judgement judge(const TriangleMesh& mesh, const std::string& gcode, const CheckO
   j.frame = frame;
   j.cell_marks.assign(frame.cell_count(), 0);
   for (std::size_t c = 0; c < frame.cell_count(); ++c)
-    j.cell_marks[c] = static_cast<std::uint8_t>((std::isnan(columns.top(c)) ? 0 : kModel) | (replay.kept_surface[c] >= 0 ? kKept : 0));
+    j.cell_marks[c] = static_cast<std::uint8_t>((std::isnan(columns.top(c)) ? 0 : kModel) |
+                                                (replay.kept_surface[c] >= 0 ? kKept : 0));
   for (const Collision& c : j.collisions) {
     const Vec2 at = (c.tip.head<2>() - frame.origin) / frame.cell_mm;
     if (at.x() >= 0 && at.y() >= 0 && at.x() < frame.nx && at.y() < frame.ny)
@@ -129,7 +132,8 @@ Judgement judge(const TriangleMesh& mesh, const std::string& gcode, const CheckO
     r.home_layer = o.layers.highest_layer_at_or_below(s.z_max);
     // Points inside other material (a post or wall standing in the surface) are no top at all.
     auto points = surface_points(mesh, s, frame, stride);
-    points.erase(std::remove_if(points.begin(), points.end(), [&](const auto& p) { return columns.inside(p.first, p.second + 0.01); }),
+    points.erase(std::remove_if(points.begin(), points.end(),
+                                [&](const auto& p) { return columns.inside(p.first, p.second + 0.01); }),
                  points.end());
     r.points_mm2 = static_cast<double>(points.size()) * point_area;
     std::vector<bool> clear;
@@ -137,7 +141,8 @@ Judgement judge(const TriangleMesh& mesh, const std::string& gcode, const CheckO
     std::map<int, std::size_t> over;
     std::size_t kept = 0, reachable = 0, kept_unreachable = 0, kept_reachable = 0;
     for (std::size_t i = 0; i < points.size(); ++i) {
-      j.cell_marks[points[i].first] |= static_cast<std::uint8_t>(kCandidate | (with_reachability && clear[i] ? kReachable : 0));
+      j.cell_marks[points[i].first] |=
+          static_cast<std::uint8_t>(kCandidate | (with_reachability && clear[i] ? kReachable : 0));
       const int id = replay.kept_surface[points[i].first];
       const bool is_clear = with_reachability && clear[i];
       reachable += is_clear;
@@ -166,16 +171,20 @@ Judgement judge(const TriangleMesh& mesh, const std::string& gcode, const CheckO
 std::string Judgement::summary(std::size_t max_collisions) const {
   std::ostringstream out;
   out.precision(4);
- out << collisions.size() << " collisions in " << samples << " samples; kept " << kept_reachable_mm2 << " of reachable "
-      << reachable_mm2 << " mm2 (and " << kept_unreachable_mm2 << " mm2 unreachable) on " << surfaces.size() << " candidates; top shell paths off the model top by mean "
-      << path_top.mean_mm << " max " << path_top.max_mm << " mm (" << path_top.cells << " samples); height field on kept area mean " << kept_top.mean_mm
-      << " max " << kept_top.max_mm << " mm (" << kept_top.cells << " cells), on upward area mean " << upward_top.mean_mm
-      << " max " << upward_top.max_mm << " mm; replay " << replay_s << " s, reachability " << reachability_s << " s\n";
-  for (std::size_t i = 0; i < std::min(max_collisions, collisions.size()); ++i) out << "  collision: " << collisions[i].describe() << "\n";
+  out << collisions.size() << " collisions in " << samples << " samples; kept " << kept_reachable_mm2
+      << " of reachable " << reachable_mm2 << " mm2 (and " << kept_unreachable_mm2 << " mm2 unreachable) on "
+      << surfaces.size() << " candidates; top shell paths off the model top by mean " << path_top.mean_mm << " max "
+      << path_top.max_mm << " mm (" << path_top.cells << " samples); height field on kept area mean "
+      << kept_top.mean_mm << " max " << kept_top.max_mm << " mm (" << kept_top.cells << " cells), on upward area mean "
+      << upward_top.mean_mm << " max " << upward_top.max_mm << " mm; replay " << replay_s << " s, reachability "
+      << reachability_s << " s\n";
+  for (std::size_t i = 0; i < std::min(max_collisions, collisions.size()); ++i)
+    out << "  collision: " << collisions[i].describe() << "\n";
   for (const SurfaceResult& s : surfaces) {
     out << "  surface: " << s.surface.area_mm2 << " mm2, z " << s.surface.z_min << ".." << s.surface.z_max << ", slope "
-        << s.surface.max_slope_deg << " deg, home layer " << s.home_layer << ": reachable " << s.reachable_mm2 << ", kept "
-        << s.kept_reachable_mm2 << " of it and " << s.kept_unreachable_mm2 << " unreachable mm2; G-code surfaces";
+        << s.surface.max_slope_deg << " deg, home layer " << s.home_layer << ": reachable " << s.reachable_mm2
+        << ", kept " << s.kept_reachable_mm2 << " of it and " << s.kept_unreachable_mm2
+        << " unreachable mm2; G-code surfaces";
     for (const auto& [id, area] : s.gcode_surfaces) out << " " << id << ":" << area;
     out << "\n";
   }

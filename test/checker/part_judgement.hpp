@@ -21,10 +21,10 @@ struct TopError {
 
 struct SurfaceResult {
   CandidateSurface surface;
-  int home_layer = -1;             // highest layer whose top is <= the surface's z_max
-  double points_mm2 = 0.0;         // area of the surface's grid points
-  double reachable_mm2 = -1.0;     // -1 when reachability was not computed
-  double kept_mm2 = 0.0;           // grid points under a depth-0 bead
+  int home_layer = -1;          // highest layer whose top is <= the surface's z_max
+  double points_mm2 = 0.0;      // area of the surface's grid points
+  double reachable_mm2 = -1.0;  // -1 when reachability was not computed
+  double kept_mm2 = 0.0;        // grid points under a depth-0 bead
   double kept_unreachable_mm2 = 0.0;
   double kept_reachable_mm2 = 0.0;  // the reachable points that are kept: what "kept >= 95 % of reachable" counts
   std::vector<std::pair<int, double>> gcode_surfaces;  // G-code surface ids over it, with the area each covers
@@ -48,7 +48,7 @@ struct Judgement {
   // is flat at its nozzle Z across its width, so on a slope this holds width/4 * tan(slope)
   // even for a perfect path (0.02 mm at 10 degrees, 0.04 mm at 20).
   TopError kept_top;
-  TopError upward_top;   // on every printed cell whose model top is an upward facet within the nonplanar angle
+  TopError upward_top;    // on every printed cell whose model top is an upward facet within the nonplanar angle
   double kept_mm2 = 0.0;  // area under depth-0 beads (anywhere)
   std::vector<std::pair<int, double>> kept_by_gcode_surface;
   std::vector<SurfaceResult> surfaces;  // the candidates, largest first
@@ -69,8 +69,9 @@ std::vector<std::pair<std::size_t, double>> surface_points(const TriangleMesh& m
 
 // True per point when the cone with its apex at the point clears the material the planar layers
 // up to 'home' leave (MeshColumns::planar_top), minus the tip zone.
-std::vector<bool> reachable_points(const MeshColumns& columns, const std::vector<std::pair<std::size_t, double>>& points,
-                                   int home, const CheckOptions& options);
+std::vector<bool> reachable_points(const MeshColumns& columns,
+                                   const std::vector<std::pair<std::size_t, double>>& points, int home,
+                                   const CheckOptions& options);
 
 // Replays 'gcode' and judges it against 'placed_mesh' (the mesh where the slicer put it on the
 // bed). 'with_reachability' adds the brute-force reachable area of every candidate.

@@ -40,7 +40,8 @@ TEST(CheckerReplay, MoveThatDipsTheConeIntoAWallIsACollisionAtItsLine) {
   // away, where the 45 degree cone is 0.8 mm above the tip; the wall stands 3.4 mm above it, so
   // it is 2.6 mm inside (vertically).
   std::string g = wall_gcode(10.0, 20);
-  g += ";TYPE:Top solid infill\n;NONPLANAR:surface 3 depth 0\nG1 X11 Y5 Z0.6 F9000\nG1 X11 Y15 Z0.6 E30 F1200\n;NONPLANAR:none\n";
+  g += ";TYPE:Top solid infill\n;NONPLANAR:surface 3 depth 0\nG1 X11 Y5 Z0.6 F9000\nG1 X11 Y15 Z0.6 E30 "
+       "F1200\n;NONPLANAR:none\n";
   const MoveList moves = read_moves(g, 0.45);
   const Replay r = replay_moves(moves, nozzle_only(), frame_for(moves, Vec2(0, 0), Vec2(20, 20), 0.1));
   ASSERT_FALSE(r.collisions.empty()) << "the cone beside the wall must meet it";
@@ -57,7 +58,8 @@ TEST(CheckerReplay, MoveThatDipsTheConeIntoAWallIsACollisionAtItsLine) {
     EXPECT_EQ(c.move_surface, 3);
     EXPECT_FALSE(c.travel);
   }
-  EXPECT_TRUE(found) << "no collision reported at line " << dipping_line << " (first: " << r.collisions.front().describe() << ")";
+  EXPECT_TRUE(found) << "no collision reported at line " << dipping_line
+                     << " (first: " << r.collisions.front().describe() << ")";
 }
 
 TEST(CheckerReplay, SameMoveFarEnoughFromTheWallIsClear) {
@@ -89,8 +91,7 @@ TEST(CheckerReplay, NeighbouringBeadsOfOneLayerAreInsideTheTipZone) {
   std::ostringstream g;
   g << "G90\nM83\n;WIDTH:0.45\n";
   for (int layer = 1; layer <= 2; ++layer)
-    for (int k = 0; k < 20; ++k)
-      g << "G1 X" << 0.45 * k << " Y0 Z" << 0.2 * layer << " F9000\nG1 Y10 E0.5\n";
+    for (int k = 0; k < 20; ++k) g << "G1 X" << 0.45 * k << " Y0 Z" << 0.2 * layer << " F9000\nG1 Y10 E0.5\n";
   const MoveList moves = read_moves(g.str(), 0.45);
   const Replay r = replay_moves(moves, nozzle_only(), frame_for(moves, Vec2(0, 0), Vec2(10, 10), 0.1));
   EXPECT_TRUE(r.collisions.empty()) << r.collisions.front().describe();
@@ -106,7 +107,8 @@ TEST(CheckerReader, BadNonplanarCommentIsAnErrorNamingTheLine) {
 }
 
 TEST(CheckerReader, RelativeExtrusionRetractsAndResetsTellExtrusionsFromTravels) {
-  const MoveList m = read_moves("G90\nM83\nG1 X10 E1\nG1 E-2\nG1 X20\nG1 E2\nM82\nG92 E0\nG1 X30 E0.5\nG1 X40 E0.4\n", 0.45);
+  const MoveList m =
+      read_moves("G90\nM83\nG1 X10 E1\nG1 E-2\nG1 X20\nG1 E2\nM82\nG92 E0\nG1 X30 E0.5\nG1 X40 E0.4\n", 0.45);
   // Retract and unretract do not move the head: they are no moves.
   ASSERT_EQ(m.moves.size(), 4u);
   EXPECT_TRUE(m.moves[0].extrusion);
@@ -150,9 +152,9 @@ TEST(CheckerReachability, PointsBesideATallPostAreUnreachableAndTheRestReachable
   // closer than dz (its face cells' centres 0.05 mm inside the face): bands of 0.77 and 0.56 mm
   // along the low and high faces, 0.665 mm on average along the other two, quarter discs of
   // ~0.7 mm at the corners: 4 * (0.77 + 0.56 + 2 * 0.665) + pi * 0.7^2 = 12.2 mm2.
-  const TriangleMesh part = models::make_shells(
-      {{models::make_ramp(3.0, 30.0, 30.0, 2.0), Vec3::Zero()}, {models::make_box(Vec3(4.0, 4.0, 20.0)), Vec3(13.0, 13.0, 0.0)}},
-      "ramp and post");
+  const TriangleMesh part = models::make_shells({{models::make_ramp(3.0, 30.0, 30.0, 2.0), Vec3::Zero()},
+                                                 {models::make_box(Vec3(4.0, 4.0, 20.0)), Vec3(13.0, 13.0, 0.0)}},
+                                                "ramp and post");
   const Judgement j = judge(part, "G90\n;WIDTH:0.45\nG1 X0 Y0 Z0.3\nG1 X30 E1\n", nozzle_only(), true);
   ASSERT_EQ(j.surfaces.size(), 1u);
   const SurfaceResult& s = j.surfaces[0];

@@ -1,11 +1,11 @@
 // Tests of the generated parts the property tests stand on: closed, on the bed, deterministic, and varied.
+#include "support/generated_parts.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <string>
-
-#include "support/generated_parts.hpp"
 
 namespace nps::models {
 namespace {
@@ -36,7 +36,8 @@ TEST(GeneratedParts, FiftyPartsAreClosedSolidsThatFitA200MmBed) {
 TEST(GeneratedParts, TheSameSeedGivesTheSameMeshAndOtherSeedsOtherMeshes) {
   const GeneratedPart a = make_generated_part(7), b = make_generated_part(7), c = make_generated_part(8);
   ASSERT_EQ(a.mesh.vertices.size(), b.mesh.vertices.size());
-  for (std::size_t i = 0; i < a.mesh.vertices.size(); ++i) ASSERT_EQ(a.mesh.vertices[i], b.mesh.vertices[i]) << "vertex " << i;
+  for (std::size_t i = 0; i < a.mesh.vertices.size(); ++i)
+    ASSERT_EQ(a.mesh.vertices[i], b.mesh.vertices[i]) << "vertex " << i;
   EXPECT_EQ(a.description, b.description);
   EXPECT_NE(a.description, c.description);
 }

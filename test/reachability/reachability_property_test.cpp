@@ -49,9 +49,10 @@ const SlicedRun& run(const std::string& label, const PrintConfig& config, bool w
   for (std::size_t i = 0; i < r.parts.size(); ++i) {
     const Judgement& j = r.sliced[i].judgement;
     std::ostringstream line;
-    line << std::fixed << std::setprecision(1) << "[ measured ] " << label << " | " << r.parts[i].name << " | collisions "
-         << j.collisions.size() << " | reachable " << j.reachable_mm2 << " mm2 | kept " << j.kept_reachable_mm2 << " mm2 | ratio "
-         << std::setprecision(3) << (j.reachable_mm2 > 0 ? j.kept_reachable_mm2 / j.reachable_mm2 : 1.0) << std::setprecision(1)
+    line << std::fixed << std::setprecision(1) << "[ measured ] " << label << " | " << r.parts[i].name
+         << " | collisions " << j.collisions.size() << " | reachable " << j.reachable_mm2 << " mm2 | kept "
+         << j.kept_reachable_mm2 << " mm2 | ratio " << std::setprecision(3)
+         << (j.reachable_mm2 > 0 ? j.kept_reachable_mm2 / j.reachable_mm2 : 1.0) << std::setprecision(1)
          << " | kept unreachable " << j.kept_unreachable_mm2 << " mm2 | path error mean " << std::setprecision(4)
          << j.path_top.mean_mm << " mm | height field error on kept " << j.kept_top.mean_mm << " mm"
          << (r.errors[i].empty() ? "" : " | slicer error: " + r.errors[i]) << "\n";
@@ -73,13 +74,15 @@ void expect_no_collisions(const SlicedRun& r) {
   for (std::size_t i = 0; i < r.parts.size(); ++i) {
     ASSERT_TRUE(r.errors[i].empty()) << part_text(r, i) << ": slicer failed: " << r.errors[i];
     const Judgement& j = r.sliced[i].judgement;
-    EXPECT_EQ(j.collisions.size(), 0u) << part_text(r, i) << ": expected no move whose cone meets material printed before it, found "
-                                       << j.collisions.size() << "; deepest: " << [&] {
-                                            const Collision* worst = &j.collisions.front();
-                                            for (const Collision& c : j.collisions)
-                                              if (c.penetration_mm > worst->penetration_mm) worst = &c;
-                                            return worst->describe();
-                                          }() << r.sliced[i].slicer_report;
+    EXPECT_EQ(j.collisions.size(), 0u) << part_text(r, i)
+                                       << ": expected no move whose cone meets material printed before it, found "
+                                       << j.collisions.size() << "; deepest: " <<
+        [&] {
+          const Collision* worst = &j.collisions.front();
+          for (const Collision& c : j.collisions)
+            if (c.penetration_mm > worst->penetration_mm) worst = &c;
+          return worst->describe();
+        }() << r.sliced[i].slicer_report;
   }
 }
 
@@ -95,11 +98,11 @@ TEST(ReachabilityNozzleOnlyCone, KeepsAtLeast95PercentOfTheReachableAreaNonplana
     if (j.kept_reachable_mm2 >= 0.95 * j.reachable_mm2) continue;
     std::ostringstream surfaces;
     for (const SurfaceResult& s : j.surfaces)
-      surfaces << "\n    candidate " << s.surface.area_mm2 << " mm2, z " << s.surface.z_min << ".." << s.surface.z_max << ": reachable "
-               << s.reachable_mm2 << ", kept " << s.kept_reachable_mm2 << " of it mm2";
-    ADD_FAILURE() << part_text(r, i) << ": expected kept nonplanar area >= 95 % of the reachable " << j.reachable_mm2 << " mm2 ("
-                  << 0.95 * j.reachable_mm2 << " mm2), found " << j.kept_reachable_mm2 << " mm2 of it kept" << surfaces.str()
-                  << r.sliced[i].slicer_report;
+      surfaces << "\n    candidate " << s.surface.area_mm2 << " mm2, z " << s.surface.z_min << ".." << s.surface.z_max
+               << ": reachable " << s.reachable_mm2 << ", kept " << s.kept_reachable_mm2 << " of it mm2";
+    ADD_FAILURE() << part_text(r, i) << ": expected kept nonplanar area >= 95 % of the reachable " << j.reachable_mm2
+                  << " mm2 (" << 0.95 * j.reachable_mm2 << " mm2), found " << j.kept_reachable_mm2 << " mm2 of it kept"
+                  << surfaces.str() << r.sliced[i].slicer_report;
   }
 }
 
@@ -109,9 +112,10 @@ TEST(ReachabilityNozzleOnlyCone, TopShellsFollowTheModelTopWithinTenMicronsOnAve
     ASSERT_TRUE(r.errors[i].empty()) << part_text(r, i) << ": slicer failed: " << r.errors[i];
     const Judgement& j = r.sliced[i].judgement;
     if (j.path_top.cells == 0) continue;  // nothing kept: the area test reports it
-    EXPECT_LE(j.path_top.mean_mm, 0.01) << part_text(r, i) << ": expected the top shell's nozzle path within 0.01 mm of the model top "
-                                        << "on average, found " << j.path_top.mean_mm << " mm (max " << j.path_top.max_mm << " mm, "
-                                        << j.path_top.cells << " samples)";
+    EXPECT_LE(j.path_top.mean_mm, 0.01) << part_text(r, i)
+                                        << ": expected the top shell's nozzle path within 0.01 mm of the model top "
+                                        << "on average, found " << j.path_top.mean_mm << " mm (max "
+                                        << j.path_top.max_mm << " mm, " << j.path_top.cells << " samples)";
   }
 }
 

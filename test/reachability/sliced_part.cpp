@@ -7,7 +7,8 @@
 
 namespace nps::check {
 
-PrintConfig shipped_profile(const std::string& name, const std::vector<std::pair<std::string, std::string>>& overrides) {
+PrintConfig shipped_profile(const std::string& name,
+                            const std::vector<std::pair<std::string, std::string>>& overrides) {
   PrintConfig config = load_profile(resolve_profile_path(name, default_package_dir() + "/config/printers"));
   for (const auto& [key, value] : overrides) set_option(config, key, value);
   return config;
@@ -21,7 +22,8 @@ SlicedPart slice_and_judge(const TriangleMesh& mesh, const PrintConfig& config, 
   SlicedPart part;
   part.gcode = gcode.str();
   for (const NonplanarSurface& s : result.surfaces)
-    if (s.reason.rfind("flat", 0) != 0 && s.reason.rfind("too small", 0) != 0) part.slicer_report += "\n    slicer: " + std::string(verdict_name(s.verdict)) + ": " + s.reason;
+    if (s.reason.rfind("flat", 0) != 0 && s.reason.rfind("too small", 0) != 0)
+      part.slicer_report += "\n    slicer: " + std::string(verdict_name(s.verdict)) + ": " + s.reason;
   TriangleMesh placed = mesh;
   place_part(placed, config);
   part.judgement = judge(placed, part.gcode, options_from(config), with_reachability);

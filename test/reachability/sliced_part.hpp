@@ -12,7 +12,8 @@
 namespace nps::check {
 
 // A shipped profile ('name' under config/printers/) with 'overrides' (key, value) applied.
-PrintConfig shipped_profile(const std::string& name, const std::vector<std::pair<std::string, std::string>>& overrides = {});
+PrintConfig shipped_profile(const std::string& name,
+                            const std::vector<std::pair<std::string, std::string>>& overrides = {});
 
 struct SlicedPart {
   std::string gcode;

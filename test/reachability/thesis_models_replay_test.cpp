@@ -34,11 +34,12 @@ TEST(ThesisModelsReplay, NozzleOnlyConeMeetsNoPrintedMaterialAndTopShellsFollowT
     SCOPED_TRACE(m.name);
     const SlicedPart part = slice_and_judge(m.mesh, config, false);
     const Judgement& j = part.judgement;
-    std::cout << "[ measured ] " << m.name << ": " << j.collisions.size() << " collisions, kept " << j.kept_on_candidates_mm2
-              << " mm2, top shell path error mean " << j.path_top.mean_mm << " max " << j.path_top.max_mm
-              << " mm, height field error on kept area mean " << j.kept_top.mean_mm << " mm, on upward area " << j.upward_top.mean_mm
-              << " mm\n";
-    EXPECT_TRUE(j.collisions.empty()) << j.collisions.size() << " collisions, first: " << j.collisions.front().describe()
+    std::cout << "[ measured ] " << m.name << ": " << j.collisions.size() << " collisions, kept "
+              << j.kept_on_candidates_mm2 << " mm2, top shell path error mean " << j.path_top.mean_mm << " max "
+              << j.path_top.max_mm << " mm, height field error on kept area mean " << j.kept_top.mean_mm
+              << " mm, on upward area " << j.upward_top.mean_mm << " mm\n";
+    EXPECT_TRUE(j.collisions.empty()) << j.collisions.size()
+                                      << " collisions, first: " << j.collisions.front().describe()
                                       << part.slicer_report;
     if (j.path_top.cells > 0) {
       EXPECT_LE(j.path_top.mean_mm, 0.01) << "mean distance of the top shell's nozzle path from the model top";

@@ -72,8 +72,8 @@ GeneratedPart make_generated_part(std::uint32_t seed) {
     if (valley) height = -std::min(height, base - 1.0);
     height = std::min(height, 7.0);
     bumps.push_back({dice.uniform(0.0, sx), dice.uniform(0.0, sy), radius, height});
-    what << (valley ? ", valley " : ", dome ") << "r " << fixed(radius) << " h " << fixed(height) << " at (" << fixed(bumps.back().cx)
-         << ", " << fixed(bumps.back().cy) << ")";
+    what << (valley ? ", valley " : ", dome ") << "r " << fixed(radius) << " h " << fixed(height) << " at ("
+         << fixed(bumps.back().cx) << ", " << fixed(bumps.back().cy) << ")";
   }
   double ramp_x = 0.0, ramp_y = 0.0;
   if (dice.chance(0.5)) {
@@ -85,7 +85,8 @@ GeneratedPart make_generated_part(std::uint32_t seed) {
   std::vector<Saddle> saddles;
   if (dice.chance(0.4)) {
     const double radius = dice.uniform(8.0, 0.5 * std::min(sx, sy) + 4.0);
-    saddles.push_back({dice.uniform(0.3 * sx, 0.7 * sx), dice.uniform(0.3 * sy, 0.7 * sy), radius, dice.uniform(0.004, 0.012)});
+    saddles.push_back(
+        {dice.uniform(0.3 * sx, 0.7 * sx), dice.uniform(0.3 * sy, 0.7 * sy), radius, dice.uniform(0.004, 0.012)});
     what << ", saddle r " << fixed(radius);
   }
   // The ramp rises from the lowest corner, so the field stays above the bed.
@@ -105,7 +106,8 @@ GeneratedPart make_generated_part(std::uint32_t seed) {
     const double side = dice.uniform(3.0, 8.0), tall = base + dice.uniform(3.0, 16.0);
     const Vec3 at(dice.uniform(0.0, sx - side), dice.uniform(0.0, sy - side), 0.0);
     shells.emplace_back(make_box(Vec3(side, side, tall)), at);
-    what << ", post " << fixed(side) << " mm, " << fixed(tall) << " mm tall at (" << fixed(at.x()) << ", " << fixed(at.y()) << ")";
+    what << ", post " << fixed(side) << " mm, " << fixed(tall) << " mm tall at (" << fixed(at.x()) << ", "
+         << fixed(at.y()) << ")";
   }
   if (dice.chance(0.45)) {
     const double thick = dice.uniform(2.0, 4.0), tall = base + dice.uniform(4.0, 18.0);
@@ -121,7 +123,8 @@ GeneratedPart make_generated_part(std::uint32_t seed) {
     if (side == 2) at = Vec3(start, -thick - gap, 0.0);
     if (side == 3) at = Vec3(start, sy + gap, 0.0);
     shells.emplace_back(make_box(size), at);
-    what << ", wall " << fixed(tall) << " mm tall, " << fixed(length) << " mm long, gap " << fixed(gap) << " on side " << side;
+    what << ", wall " << fixed(tall) << " mm tall, " << fixed(length) << " mm long, gap " << fixed(gap) << " on side "
+         << side;
   }
   // Shells must not stand at negative x or y (the models start at the origin; the slicer centres them).
   Vec2 low = Vec2::Zero();
@@ -152,13 +155,15 @@ TriangleMesh make_overlapping_domes() {
 }
 
 TriangleMesh make_ramp_with_post() {
-  return make_shells({{make_ramp(6.0, 50.0, 36.0, 2.0), Vec3::Zero()}, {make_box(Vec3(6.0, 6.0, 14.0)), Vec3(22.0, 15.0, 0.0)}},
-                     "ramp with post");
+  return make_shells(
+      {{make_ramp(6.0, 50.0, 36.0, 2.0), Vec3::Zero()}, {make_box(Vec3(6.0, 6.0, 14.0)), Vec3(22.0, 15.0, 0.0)}},
+      "ramp with post");
 }
 
 TriangleMesh make_ramp_beside_wall(bool wall_at_high_end) {
   const TriangleMesh ramp = make_ramp(5.0, 40.0, 30.0, 2.0), wall = make_box(Vec3(4.0, 30.0, 20.0));
-  if (wall_at_high_end) return make_shells({{ramp, Vec3::Zero()}, {wall, Vec3(39.0, 0.0, 0.0)}}, "ramp with a wall at its high end");
+  if (wall_at_high_end)
+    return make_shells({{ramp, Vec3::Zero()}, {wall, Vec3(39.0, 0.0, 0.0)}}, "ramp with a wall at its high end");
   return make_shells({{wall, Vec3::Zero()}, {ramp, Vec3(3.0, 0.0, 0.0)}}, "ramp with a wall at its low end");
 }
 
@@ -171,11 +176,15 @@ std::vector<GeneratedPart> make_hand_made_cases() {
     p.mesh = std::move(mesh);
     cases.push_back(std::move(p));
   };
-  add("overlapping domes", "68 x 44 mm plate, domes 18 deg (r 15) and 31.5 deg (r 17) steep at their edges, 24 mm apart: the valley rises at 26 deg", make_overlapping_domes());
+  add("overlapping domes",
+      "68 x 44 mm plate, domes 18 deg (r 15) and 31.5 deg (r 17) steep at their edges, 24 mm apart: the valley rises "
+      "at 26 deg",
+      make_overlapping_domes());
   add("ramp with post", "6 deg ramp 50 x 36 mm, 6 x 6 x 14 mm post in its middle", make_ramp_with_post());
   add("ramp, wall at low end", "5 deg ramp 40 x 30 mm, 20 mm wall at its low end", make_ramp_beside_wall(false));
   add("ramp, wall at high end", "5 deg ramp 40 x 30 mm, 20 mm wall at its high end", make_ramp_beside_wall(true));
-  add("sin-cos waves", "40 mm, amplitude 4, base 10, wavelength 40 (nps_make_models)", make_sincos_waves(40.0, 4.0, 10.0, 40.0, 80));
+  add("sin-cos waves", "40 mm, amplitude 4, base 10, wavelength 40 (nps_make_models)",
+      make_sincos_waves(40.0, 4.0, 10.0, 40.0, 80));
   return cases;
 }
 

@@ -28,8 +28,10 @@ std::string file_name(const std::string& name) {
   std::string out;
   for (char c : name) {
     const bool word = std::isalnum(static_cast<unsigned char>(c));
-    if (word) out += c;
-    else if (!out.empty() && out.back() != '_') out += '_';
+    if (word)
+      out += c;
+    else if (!out.empty() && out.back() != '_')
+      out += '_';
   }
   return out;
 }
@@ -56,7 +58,11 @@ void write_picture(const nps::check::Judgement& j, const std::string& path) {
     for (int ix = 0; ix < j.frame.nx; ++ix) {
       const std::uint8_t m = j.cell_marks[j.frame.index(ix, iy)];
       unsigned char rgb[3] = {255, 255, 255};
-      const auto set = [&](int r, int g, int b) { rgb[0] = static_cast<unsigned char>(r); rgb[1] = static_cast<unsigned char>(g); rgb[2] = static_cast<unsigned char>(b); };
+      const auto set = [&](int r, int g, int b) {
+        rgb[0] = static_cast<unsigned char>(r);
+        rgb[1] = static_cast<unsigned char>(g);
+        rgb[2] = static_cast<unsigned char>(b);
+      };
       using namespace nps::check;
       if (m & kModel) set(190, 190, 190);
       if (m & kCandidate) (m & kReachable) ? set(240, 220, 60) : set(60, 90, 230);
@@ -79,18 +85,24 @@ int judge(const std::vector<std::string>& args) {
       if (i + 1 >= args.size()) throw std::invalid_argument(args[i] + " needs a value");
       return args[++i];
     };
-    if (args[i] == "--profile") profile = value();
+    if (args[i] == "--profile")
+      profile = value();
     else if (args[i] == "--set") {
       const std::string kv = value();
       const std::size_t eq = kv.find('=');
       if (eq == std::string::npos) throw std::invalid_argument("--set takes key=value, got '" + kv + "'");
       sets.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
-    } else if (args[i] == "--no-reach") reach = false;
-    else if (args[i] == "--collisions") shown = std::stoul(value());
-    else if (args[i] == "--image") image = value();
-    else throw std::invalid_argument("unknown argument '" + args[i] + "'");
+    } else if (args[i] == "--no-reach")
+      reach = false;
+    else if (args[i] == "--collisions")
+      shown = std::stoul(value());
+    else if (args[i] == "--image")
+      image = value();
+    else
+      throw std::invalid_argument("unknown argument '" + args[i] + "'");
   }
-  nps::PrintConfig config = nps::load_profile(nps::resolve_profile_path(profile, nps::default_package_dir() + "/config/printers"));
+  nps::PrintConfig config =
+      nps::load_profile(nps::resolve_profile_path(profile, nps::default_package_dir() + "/config/printers"));
   for (const auto& [k, v] : sets) nps::set_option(config, k, v);
   nps::MeshReport report;
   nps::TriangleMesh mesh = nps::load_mesh(args[0], &report);
@@ -100,10 +112,12 @@ int judge(const std::vector<std::string>& args) {
   std::stringstream text;
   text << in.rdbuf();
   const nps::check::Judgement j = nps::check::judge(mesh, text.str(), nps::check::options_from(config), reach);
-  std::printf("collisions=%zu reachable_mm2=%.1f kept_mm2=%.1f kept_unreachable_mm2=%.1f ratio=%.3f path_error_mean_mm=%.4f path_error_max_mm=%.3f top_error_mean_mm=%.4f top_error_max_mm=%.3f upward_top_error_mean_mm=%.4f\n",
-              j.collisions.size(), j.reachable_mm2, j.kept_reachable_mm2, j.kept_unreachable_mm2,
-              j.reachable_mm2 > 0 ? j.kept_reachable_mm2 / j.reachable_mm2 : 1.0, j.path_top.mean_mm, j.path_top.max_mm, j.kept_top.mean_mm, j.kept_top.max_mm,
-              j.upward_top.mean_mm);
+  std::printf(
+      "collisions=%zu reachable_mm2=%.1f kept_mm2=%.1f kept_unreachable_mm2=%.1f ratio=%.3f path_error_mean_mm=%.4f "
+      "path_error_max_mm=%.3f top_error_mean_mm=%.4f top_error_max_mm=%.3f upward_top_error_mean_mm=%.4f\n",
+      j.collisions.size(), j.reachable_mm2, j.kept_reachable_mm2, j.kept_unreachable_mm2,
+      j.reachable_mm2 > 0 ? j.kept_reachable_mm2 / j.reachable_mm2 : 1.0, j.path_top.mean_mm, j.path_top.max_mm,
+      j.kept_top.mean_mm, j.kept_top.max_mm, j.upward_top.mean_mm);
   std::cout << j.summary(shown);
   if (!image.empty()) write_picture(j, image);
   return 0;
