@@ -83,6 +83,7 @@ Judgement judge(const TriangleMesh& mesh, const std::string& gcode, const CheckO
   j.replay_s = seconds_since(start);
 
   const auto reach_start = std::chrono::steady_clock::now();
+  const MeshColumns columns(mesh, frame);
   const MeshTopProbe probe(mesh);
   double path_sum = 0.0;
   for (const Move& m : moves.moves) {
@@ -91,11 +92,19 @@ Judgement judge(const TriangleMesh& mesh, const std::string& gcode, const CheckO
     for (int k = 0; k <= steps; ++k) {
       const Vec3 p = m.from + (m.to - m.from) * (static_cast<double>(k) / steps);
       const double model = probe.top(p.head<2>());
-      if (!std::isnan(model)) add_error(j.path_top, std::abs(p.z() - model), path_sum);
+      if (std::isnan(model)) continue;
+      // A shell running inside another one (a post standing in the surface) is no top: solid
+      // 1 mm above the nozzle says so. The collisions judge whether it could be printed there.
+      const Vec2 at = (p.head<2>() - frame.origin) / frame.cell_mm;
+      if (model > p.z() + 1.0 && at.x() >= 0 && at.y() >= 0 && at.x() < frame.nx && at.y() < frame.ny &&
+          columns.inside(frame.index(static_cast<int>(at.x()), static_cast<int>(at.y())), p.z() + 1.0)) {
+        ++j.path_buried_samples;
+        continue;
+      }
+      add_error(j.path_top, std::abs(p.z() - model), path_sum);
     }
   }
   j.path_top.mean_mm = j.path_top.cells ? path_sum / static_cast<double>(j.path_top.cells) : 0.0;
-  const MeshColumns columns(mesh, frame);
   j.frame = frame;
   j.cell_marks.assign(frame.cell_count(), 0);
   for (std::size_t c = 0; c < frame.cell_count(); ++c)
@@ -174,7 +183,8 @@ std::string Judgement::summary(std::size_t max_collisions) const {
   out << collisions.size() << " collisions in " << samples << " samples; kept " << kept_reachable_mm2
       << " of reachable " << reachable_mm2 << " mm2 (and " << kept_unreachable_mm2 << " mm2 unreachable) on "
       << surfaces.size() << " candidates; top shell paths off the model top by mean " << path_top.mean_mm << " max "
-      << path_top.max_mm << " mm (" << path_top.cells << " samples); height field on kept area mean "
+      << path_top.max_mm << " mm (" << path_top.cells << " samples, " << path_buried_samples
+      << " more inside other shells); height field on kept area mean "
       << kept_top.mean_mm << " max " << kept_top.max_mm << " mm (" << kept_top.cells << " cells), on upward area mean "
       << upward_top.mean_mm << " max " << upward_top.max_mm << " mm; replay " << replay_s << " s, reachability "
       << reachability_s << " s\n";

@@ -44,6 +44,7 @@ struct Judgement {
   // The nozzle Z of every depth-0 extrusion, each sample_step_mm, against the model's exact top
   // under the nozzle: how well the top shell follows the surface.
   TopError path_top;
+  std::size_t path_buried_samples = 0;  // depth-0 samples inside another shell (>= 1 mm of solid above), left out
   // The replay's height field against the model's top on the cells under depth-0 beads. A bead
   // is flat at its nozzle Z across its width, so on a slope this holds width/4 * tan(slope)
   // even for a perfect path (0.02 mm at 10 degrees, 0.04 mm at 20).
