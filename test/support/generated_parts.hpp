@@ -12,7 +12,7 @@ namespace nps::models {
 struct GeneratedPart {
   std::string name;         // "generated seed 7", "overlapping domes", ...
   std::uint32_t seed = 0;   // 0 for the hand-made cases
-  std::string description;  // what was put on it, for failure messages
+  std::string description;  // what was put on it (positions in the block's own coordinates), for failure messages
   TriangleMesh mesh;
 };
 
