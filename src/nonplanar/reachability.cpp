@@ -122,8 +122,8 @@ class ReachabilityWalk {
           const auto k = static_cast<std::size_t>(owner_cell_[q]);
           const double above = slice_z - sc.height[k];
           if (!sc.tested[k] || !sc.kept[k] || above <= 1e-6 || above > 1.5 * layer_height_mm) continue;
-          sc.kept[k] = 0;
           sc.cut_by_part["the part itself, standing on it"] += cell_area;
+          cut_with_neighbours(owner_[q], k);
         }
       }
     }
