@@ -31,15 +31,21 @@ if(NPS_FUZZ)
     -fsanitize-coverage-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/test/sanitize/ignorelist.txt)
 endif()
 
+# The ROS packages the interfaces and nodes need; catkin_package() passes them on to users.
+set(NPS_CATKIN_PACKAGES actionlib actionlib_msgs diagnostic_msgs geometry_msgs roscpp roslib sensor_msgs
+  shape_msgs std_msgs std_srvs tf2_ros trajectory_msgs visualization_msgs)
 if(NPS_ROS)
-  find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msgs shape_msgs actionlib_msgs
-    sensor_msgs std_srvs)
+  find_package(catkin REQUIRED COMPONENTS message_generation ${NPS_CATKIN_PACKAGES})
 else()
   # Where catkin would put the programs, so the tests find them at the same place.
   set(CATKIN_DEVEL_PREFIX ${CMAKE_CURRENT_BINARY_DIR}/devel)
-  set(CATKIN_PACKAGE_BIN_DESTINATION lib/${PROJECT_NAME})
+  set(NPS_PROGRAM_DIR ${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME})
+  set(NPS_BIN_DESTINATION lib/${PROJECT_NAME})
 endif()
 find_package(Eigen3 REQUIRED)
+# TBB ships its own CMake config on Debian 12 (TBBConfig.cmake); catkin_lint knows only the old
+# FindTBB of cmake_modules, which this package does not use.
+#catkin_lint: ignore_once MISSING_CMAKE_MODULES
 find_package(TBB REQUIRED)
 find_package(assimp REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -51,12 +57,16 @@ find_package(octomap REQUIRED)
 find_package(urdfdom REQUIRED)
 
 if(NPS_ROS)
-  add_message_files(DIRECTORY msg FILES SurfaceReport.msg GcodeChunk.msg PrinterStatus.msg)
+  add_message_files(DIRECTORY msg FILES SurfaceReport.msg GcodeChunk.msg PrinterStatus.msg ToolpathSegment.msg
+    Toolpath.msg)
   add_service_files(DIRECTORY srv FILES Slice.srv)
   add_action_files(DIRECTORY action FILES Slice.action)
   generate_messages(DEPENDENCIES std_msgs geometry_msgs shape_msgs actionlib_msgs sensor_msgs)
-  catkin_package(CATKIN_DEPENDS message_runtime std_msgs geometry_msgs shape_msgs actionlib_msgs
-    sensor_msgs std_srvs)
+  catkin_package(CATKIN_DEPENDS message_runtime ${NPS_CATKIN_PACKAGES})
+  # Where the programs go (catkin_package() defines the destination): devel/lib/nonplanar_slicer,
+  # where rosrun and roslaunch look.
+  set(NPS_PROGRAM_DIR ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+  set(NPS_BIN_DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
 
 # The core never includes ROS. Debian installs ROS headers in /usr/include, so include paths
@@ -92,8 +102,8 @@ foreach(module ${NPS_MODULES})
   endforeach()
 endforeach()
 # FCL (built with OctoMap support on Debian), OctoMap and urdfdom serve the head collision check.
-target_link_libraries(nps_collision PUBLIC fcl ${OCTOMAP_LIBRARIES} ${urdfdom_LIBRARIES})
-target_include_directories(nps_collision PUBLIC ${OCTOMAP_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
+# Their imported targets carry their include directories.
+target_link_libraries(nps_collision PUBLIC fcl octomap octomath ${urdfdom_TARGETS})
 # Where the pipeline finds urdf/ and config/ unless $NPS_SHARE_DIR says otherwise.
 target_compile_definitions(nps_pipeline PRIVATE NPS_PACKAGE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 add_library(nps_core INTERFACE)
@@ -101,7 +111,7 @@ target_link_libraries(nps_core INTERFACE nps_pipeline)
 
 add_executable(nps_slice tools/nps_slice.cpp)
 target_link_libraries(nps_slice PRIVATE nps_core)
-set_target_properties(nps_slice PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+set_target_properties(nps_slice PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${NPS_PROGRAM_DIR})
 
 # Meshes the tests (and the model tool) build themselves.
 file(GLOB SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/support/*.cpp)
@@ -111,7 +121,7 @@ target_link_libraries(nps_test_support PUBLIC nps_io nps_geometry)
 
 add_executable(nps_make_models tools/nps_make_models.cpp)
 target_link_libraries(nps_make_models PRIVATE nps_test_support)
-set_target_properties(nps_make_models PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+set_target_properties(nps_make_models PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${NPS_PROGRAM_DIR})
 
 # A virtual Marlin printer on a pseudo-terminal, for the driver's tests, benchmark and demo. It
 # shares no code with the driver, so the two cannot agree on a mistake.
@@ -120,7 +130,7 @@ add_executable(nps_virtual_printer tools/nps_virtual_printer.cpp ${VIRTUAL_PRINT
 target_include_directories(nps_virtual_printer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tools)
 target_compile_options(nps_virtual_printer PRIVATE -Wall -Wextra)
 target_link_libraries(nps_virtual_printer PRIVATE Threads::Threads util)
-set_target_properties(nps_virtual_printer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+set_target_properties(nps_virtual_printer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${NPS_PROGRAM_DIR})
 
 # One gtest executable per core folder: test/<folder>/*.cpp -> test_<folder>.
 if(CATKIN_ENABLE_TESTING OR NOT DEFINED CATKIN_ENABLE_TESTING)
@@ -169,33 +179,34 @@ endif()
 # build needs nothing else.
 add_custom_target(nps_tests_and_fuzzers DEPENDS ${NPS_TEST_TARGETS} ${NPS_FUZZ_TARGETS})
 
-install(TARGETS nps_slice nps_virtual_printer RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS nps_slice nps_make_models nps_virtual_printer RUNTIME DESTINATION ${NPS_BIN_DESTINATION})
 
 if(NPS_ROS)
-install(DIRECTORY config urdf launch models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# What the nodes and launch files read at run time: from the install space they find it there
+# (ros::package::getPath), never in the source tree.
+install(DIRECTORY config urdf launch models rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# demo.launch starts it.
+install(PROGRAMS scripts/slice_once DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# scripts/setup, demo, demo_cli, test, test_sanitizers, check_layering and bench/ are the
+# developer's commands of a source checkout (they build, test and measure the tree they are in),
+# not programs of the installed package.
+#catkin_lint: ignore UNINSTALLED_SCRIPT
 
 # --- ROS node ---
 # slicer_node: the /slice service and the /slice_action action. Only src/ros/ and
 # include/nonplanar_slicer/ros/ see ROS.
-find_package(roscpp REQUIRED)
-find_package(actionlib REQUIRED)
-find_package(roslib REQUIRED)
-find_package(tf2_ros REQUIRED)
-find_package(visualization_msgs REQUIRED)
+# Directory-wide, so only the targets defined from here on (the ROS ones) see the ROS headers.
+include_directories(${catkin_INCLUDE_DIRS})
 file(GLOB NPS_ROS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/ros/*.cpp)
 list(FILTER NPS_ROS_SOURCES EXCLUDE REGEX ".*_main\\.cpp$")
 add_library(nps_ros STATIC ${NPS_ROS_SOURCES})
 add_dependencies(nps_ros ${PROJECT_NAME}_generate_messages_cpp)
-target_include_directories(nps_ros PUBLIC ${CATKIN_DEVEL_PREFIX}/include ${roscpp_INCLUDE_DIRS}
-  ${roslib_INCLUDE_DIRS} ${tf2_ros_INCLUDE_DIRS} ${visualization_msgs_INCLUDE_DIRS} ${actionlib_INCLUDE_DIRS}
-  ${catkin_INCLUDE_DIRS})
 target_compile_options(nps_ros PRIVATE -Wall -Wextra)
-target_link_libraries(nps_ros PUBLIC nps_core ${roscpp_LIBRARIES} ${roslib_LIBRARIES} ${tf2_ros_LIBRARIES}
-  ${actionlib_LIBRARIES} ${catkin_LIBRARIES} Threads::Threads)
+target_link_libraries(nps_ros PUBLIC nps_core ${catkin_LIBRARIES} Threads::Threads)
 
 add_executable(slicer_node src/ros/slicer_node_main.cpp)
 target_link_libraries(slicer_node PRIVATE nps_ros)
-set_target_properties(slicer_node PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+set_target_properties(slicer_node PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${NPS_PROGRAM_DIR})
 install(TARGETS slicer_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # printer_driver_node: /printer/gcode -> Marlin host protocol -> serial port; stream_gcode: streams a
@@ -205,10 +216,27 @@ add_executable(printer_driver_node src/ros/printer_driver_main.cpp)
 add_executable(stream_gcode src/ros/stream_gcode_main.cpp)
 foreach(driver_program printer_driver_node stream_gcode)
   target_link_libraries(${driver_program} PRIVATE nps_ros nps_driver)
-  set_target_properties(${driver_program} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+  set_target_properties(${driver_program} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${NPS_PROGRAM_DIR})
 endforeach()
 install(TARGETS printer_driver_node stream_gcode RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-# The rostests (test/ros/*.test: the node's, the driver's, the bad-input corpus and the load test)
-# run from scripts/test, after ctest.
+
+# toolpath_to_trajectory: the example cell bridge, ~toolpath -> trajectory_msgs/JointTrajectory.
+add_executable(toolpath_to_trajectory src/ros/toolpath_to_trajectory_main.cpp)
+target_link_libraries(toolpath_to_trajectory PRIVATE nps_ros)
+set_target_properties(toolpath_to_trajectory PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${NPS_PROGRAM_DIR})
+install(TARGETS toolpath_to_trajectory RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# What the rostests start.
+set(NPS_ROS_PROGRAMS slicer_node printer_driver_node stream_gcode toolpath_to_trajectory nps_slice
+  nps_virtual_printer)
+# The rostests (test/ros/*.test: the node's, the driver's, the toolpath's, the bad-input corpus
+# and the load test): `catkin_make run_tests` in a workspace runs them; scripts/test calls rostest
+# on each, after ctest.
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  file(GLOB NPS_ROSTESTS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/*.test)
+  foreach(rostest_file ${NPS_ROSTESTS})
+    add_rostest(${rostest_file} DEPENDENCIES ${NPS_ROS_PROGRAMS})
+  endforeach()
+endif()
 # --- end ROS node ---
 endif()

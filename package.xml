@@ -13,6 +13,8 @@
 
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>
+  <depend>diagnostic_msgs</depend>
+  <depend>trajectory_msgs</depend>
   <depend>roscpp</depend>
   <depend>actionlib</depend>
   <depend>actionlib_msgs</depend>
@@ -25,13 +27,17 @@
   <depend>sensor_msgs</depend>
   <depend>std_srvs</depend>
   <exec_depend>robot_state_publisher</exec_depend>
+  <!-- launch/demo.launch starts rviz; scripts/slice_once calls rosservice and rospack. -->
+  <exec_depend>rviz</exec_depend>
+  <exec_depend>rosservice</exec_depend>
+  <exec_depend>rospack</exec_depend>
 
   <depend>eigen</depend>
   <depend>libpolyclipping-dev</depend>
   <depend>tbb</depend>
   <depend>assimp</depend>
   <depend>yaml-cpp</depend>
-  <depend>liburdfdom-dev</depend>
+  <depend>urdfdom</depend>
   <depend>fcl</depend>
   <depend>octomap</depend>
   <test_depend>gtest</test_depend>

@@ -110,6 +110,7 @@ PrinterDriverNode::PrinterDriverNode(ros::NodeHandle nh, PrinterDriverOptions op
   resume_srv_ = printer_nh.advertiseService("resume", &PrinterDriverNode::OnResume, this);
   cancel_srv_ = printer_nh.advertiseService("cancel", &PrinterDriverNode::OnCancel, this);
   estop_srv_ = printer_nh.advertiseService("emergency_stop", &PrinterDriverNode::OnEmergencyStop, this);
+  diagnostics_ = std::make_unique<DriverDiagnostics>(nh_, options_.port);
   ROS_INFO("printer_driver_node: port '%s' at %u baud, %zu lines in flight, room %zu chunks; chunks on %s",
            options_.port.c_str(), options_.baud, options_.host.lines_in_flight, options_.buffer_chunks,
            chunk_sub_.getTopic().c_str());
@@ -327,6 +328,7 @@ void PrinterDriverNode::OnPortLost(const std::string& what, double now_s) {
 bool PrinterDriverNode::WriteToPort(const std::string& bytes, double now_s) {
   try {
     port_->write_all(bytes, 1.0);
+    diagnostics_->OnWritten(bytes, now_s);
     return true;
   } catch (const std::exception& e) {
     OnPortLost(e.what(), now_s);
@@ -359,6 +361,7 @@ void PrinterDriverNode::ReadFromPort(double timeout_s) {
     std::string_view line(partial_line_.data() + begin, end - begin);
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     host_.on_printer_line(line, now);
+    diagnostics_->OnPrinterLine(line);
   }
   partial_line_.erase(0, begin);
   // A printer that never ends its line (noise on the wire) must not grow the buffer without end.
@@ -422,9 +425,11 @@ void PrinterDriverNode::HandleHostEvents() {
 void PrinterDriverNode::PublishIfDue(double now_s) {
   PrinterStatus status;
   double x = 0, y = 0, z = 0;
+  bool port_open = false;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     status = MakeStatus();
+    port_open = port_open_;
     x = head_.x_mm();
     y = head_.y_mm();
     z = head_.z_mm();
@@ -446,6 +451,7 @@ void PrinterDriverNode::PublishIfDue(double now_s) {
     joint_pub_.publish(joints);
     last_joints_s_ = now_s;
   }
+  diagnostics_->PublishIfDue(status, port_open, now_s);
 }
 
 }  // namespace nonplanar_slicer

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -22,6 +23,7 @@
 #include "nonplanar_slicer/pipeline/slicer.hpp"
 #include "nonplanar_slicer/ros/marker_conversion.hpp"
 #include "nonplanar_slicer/ros/msg_conversion.hpp"
+#include "nonplanar_slicer/ros/toolpath_conversion.hpp"
 
 namespace nonplanar_slicer {
 namespace {
@@ -67,6 +69,7 @@ Slice::Request ToSliceRequest(const SliceGoal& goal) {
   request.stream_to_printer = goal.stream_to_printer;
   request.skip_markers = goal.skip_markers;
   request.skip_collision_check = goal.skip_collision_check;
+  request.return_toolpath = goal.return_toolpath;
   return request;
 }
 
@@ -84,6 +87,7 @@ SliceResult ToSliceResult(const Slice::Response& response) {
   result.filament_used = response.filament_used;
   result.slicing_time = response.slicing_time;
   result.collision_count = response.collision_count;
+  result.toolpath = response.toolpath;
   return result;
 }
 
@@ -92,6 +96,15 @@ std::string ReadFile(const std::string& path) {
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
+}
+
+// Where the node finds config/ and urdf/: $NPS_SHARE_DIR when set, else the package as ROS finds
+// it (the source tree from a devel space, share/nonplanar_slicer from an install space), else
+// the source tree the core was built from.
+std::string NodePackageDir() {
+  if (const char* dir = std::getenv("NPS_SHARE_DIR")) return dir;
+  const std::string found = ros::package::getPath("nonplanar_slicer");
+  return found.empty() ? nps::default_package_dir() : found;
 }
 
 }  // namespace
@@ -110,7 +123,7 @@ std::string ResolveGcodePath(const std::string& requested, const std::string& ou
 }
 
 SlicerNode::SlicerNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
-    : nh_(std::move(nh)), private_nh_(std::move(private_nh)) {
+    : nh_(std::move(nh)), private_nh_(std::move(private_nh)), package_dir_(NodePackageDir()) {
   private_nh_.param<std::string>("profile", default_profile_, "ultimaker2");
   private_nh_.param<std::string>("output_dir", output_dir_, "/tmp/nonplanar_slicer");
   private_nh_.param<bool>("return_gcode", return_gcode_, false);
@@ -127,12 +140,11 @@ SlicerNode::SlicerNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
     try {
       printer = RobotDescriptionPrinter();
       if (!printer) {
-        const std::string package_dir = nps::default_package_dir();
         nps::PrintConfig config =
-            nps::load_profile(nps::resolve_profile_path(default_profile_, package_dir + "/config/printers"));
+            nps::load_profile(nps::resolve_profile_path(default_profile_, package_dir_ + "/config/printers"));
         if (!printhead_urdf_.empty()) config.printhead_urdf = printhead_urdf_;
         printer = std::make_shared<nps::PrinterModel>(
-            nps::PrinterModel::from_urdf_file(nps::printhead_urdf_path(config, package_dir), package_dir));
+            nps::PrinterModel::from_urdf_file(nps::printhead_urdf_path(config, package_dir_), package_dir_));
       }
     } catch (const std::exception& e) {
       ROS_ERROR("slicer_node: ~head_joint_states needs the printer's URDF: %s", e.what());
@@ -142,6 +154,7 @@ SlicerNode::SlicerNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
                                                            nps::Vec3(0.0, 0.0, 50.0));
   }
   marker_pub_ = private_nh_.advertise<visualization_msgs::MarkerArray>("toolpath_markers", 1, true);
+  toolpath_pub_ = private_nh_.advertise<Toolpath>("toolpath", 1, true);
   geometry_msgs::Pose identity;
   identity.orientation.w = 1.0;
   PublishTransforms(identity);
@@ -267,9 +280,8 @@ std::shared_ptr<const nps::PrinterModel> SlicerNode::RobotDescriptionPrinter() c
     throw nps::InputError("~use_robot_description is set, but the parameter '" + nh_.resolveName("robot_description") +
                           "' holds no URDF; load one (as robot_state_publisher does) or unset it");
   }
-  const std::string package_dir = nps::default_package_dir();
   return std::make_shared<nps::PrinterModel>(
-      nps::PrinterModel::from_urdf_string(urdf, "robot_description", package_dir, package_dir));
+      nps::PrinterModel::from_urdf_string(urdf, "robot_description", package_dir_, package_dir_));
 }
 
 void SlicerNode::PublishTransforms(const geometry_msgs::Pose& part_pose) {
@@ -310,6 +322,15 @@ void SlicerNode::PublishMarkers(const nps::SliceResult& result) {
   marker_pub_.publish(markers);
 }
 
+void SlicerNode::PublishToolpath(const nps::ParsedGcode& parsed, const std::string& gcode_text,
+                                 const std::string& job_id, const nps::PrintConfig& config, Toolpath* copy) {
+  Toolpath toolpath = ToToolpath(parsed, gcode_text, frame_id_, config.filament_diameter_mm);
+  toolpath.header.stamp = ros::Time::now();
+  toolpath.job_id = job_id;
+  toolpath_pub_.publish(toolpath);
+  if (copy) *copy = std::move(toolpath);
+}
+
 void SlicerNode::CheckPrinterReady() const {
   // No driver, no stream: the driver latches its status, so one arrives soon after it is up.
   const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(kDriverStatusWaitS);
@@ -342,16 +363,15 @@ std::string SlicerNode::StreamToPrinter(const std::string& job_id, const std::st
 void SlicerNode::RunJob(const Slice::Request& request, const std::string& job_id,
                         const nps::ProgressCallback& progress, Slice::Response& response) {
   if (request.stream_to_printer) CheckPrinterReady();
-  const std::string package_dir = nps::default_package_dir();
   const std::string profile = request.profile.empty() ? default_profile_ : request.profile;
   nps::PrintConfig config =
-      nps::load_profile(nps::resolve_profile_path(profile, package_dir + "/config/printers"));
+      nps::load_profile(nps::resolve_profile_path(profile, package_dir_ + "/config/printers"));
   if (!printhead_urdf_.empty()) config.printhead_urdf = printhead_urdf_;
   if (!request.options_yaml.empty()) nps::apply_yaml(config, request.options_yaml, "options_yaml");
   // The URDF head check is skipped; the cone, part of finding the surfaces, still judges.
   if (request.skip_collision_check) config.collision_model = nps::CollisionModel::Cone;
   ApplyMeshPose(request.mesh_pose, config);
-  nps::Slicer slicer(config, package_dir);
+  nps::Slicer slicer(config, package_dir_);
   slicer.use_printer(RobotDescriptionPrinter());
   // 1 mm cubes: enough to see what the head was tested against, small enough for rviz.
   if (!request.skip_markers) slicer.keep_printed_volume(1.0);
@@ -389,13 +409,16 @@ void SlicerNode::RunJob(const Slice::Request& request, const std::string& job_id
   FillSliceResponse(result, response);
   PublishTransforms(request.mesh_pose);
   if (!request.skip_markers) PublishMarkers(result);
+  // The written G-code is what the printer runs: the head playback and the toolpath follow it.
+  std::string gcode_text = ReadFile(gcode_path);
+  const nps::ParsedGcode parsed = nps::read_gcode_text(gcode_text, gcode_path);
   if (head_joint_states_) {
     if (slicer.printer()) head_joint_states_->SetPrinter(slicer.printer());
-    std::ifstream gcode(gcode_path);
-    head_joint_states_->Play(nps::read_gcode(gcode, gcode_path).moves);
+    head_joint_states_->Play(parsed.moves);
   }
+  PublishToolpath(parsed, gcode_text, job_id, config, request.return_toolpath ? &response.toolpath : nullptr);
   response.gcode_path = gcode_path;
-  if (return_gcode_) response.gcode = ReadFile(gcode_path);
+  if (return_gcode_) response.gcode = std::move(gcode_text);
   response.message = "sliced " + (mesh_path.empty() ? std::string("the mesh") : mesh_path) +
                      " with profile '" + profile + "'";
   if (request.stream_to_printer) {

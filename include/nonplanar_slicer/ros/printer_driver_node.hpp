@@ -1,5 +1,6 @@
 // The printer driver's ROS node: takes G-code chunks on /printer/gcode, prints them through the
-// Marlin host protocol on a serial port, and reports on /printer/status and /printer/joint_states.
+// Marlin host protocol on a serial port, and reports on /printer/status, /printer/joint_states and
+// /diagnostics.
 #pragma once
 
 #include <atomic>
@@ -19,6 +20,7 @@
 #include "nonplanar_slicer/driver/head_position.hpp"
 #include "nonplanar_slicer/driver/marlin_host.hpp"
 #include "nonplanar_slicer/driver/serial_port.hpp"
+#include "nonplanar_slicer/ros/driver_diagnostics.hpp"
 
 namespace nonplanar_slicer {
 
@@ -105,6 +107,7 @@ class PrinterDriverNode {
   std::size_t feed_limit_;         // lines the host holds at most
 
   // Serial thread only.
+  std::unique_ptr<DriverDiagnostics> diagnostics_;  // /diagnostics, from what crosses the port
   std::unique_ptr<nps::driver::SerialPort> port_;
   double next_open_attempt_s_ = 0;
   std::string last_open_error_;

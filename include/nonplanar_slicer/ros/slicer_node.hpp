@@ -14,7 +14,9 @@
 
 #include "nonplanar_slicer/Slice.h"
 #include "nonplanar_slicer/SliceAction.h"
+#include "nonplanar_slicer/Toolpath.h"
 #include "nonplanar_slicer/common/progress.hpp"
+#include "nonplanar_slicer/gcode/gcode_reader.hpp"
 #include "nonplanar_slicer/pipeline/slicer.hpp"
 #include "nonplanar_slicer/ros/gcode_streamer.hpp"
 #include "nonplanar_slicer/ros/head_joint_states.hpp"
@@ -39,7 +41,7 @@ class SlicerNode {
   // Reads its parameters from 'private_nh' (~profile, ~output_dir, ~return_gcode, ~frame_id,
   // ~printhead_urdf, ~use_robot_description, ~publish_bed_frame, ~head_joint_states,
   // ~head_animation_speed; see launch/slicer.launch), advertises /slice and /slice_action on 'nh'
-  // and the latched ~toolpath_markers, and publishes the static transforms print_bed -> part
+  // and the latched ~toolpath_markers and ~toolpath, and publishes the static transforms print_bed -> part
   // (identity until a request gives a mesh_pose) and, unless the URDF does it through
   // robot_state_publisher, world -> print_bed.
   SlicerNode(ros::NodeHandle nh, ros::NodeHandle private_nh);
@@ -78,11 +80,17 @@ class SlicerNode {
   std::shared_ptr<const nps::PrinterModel> RobotDescriptionPrinter() const;
   // Publishes the markers of 'result' on ~toolpath_markers.
   void PublishMarkers(const nps::SliceResult& result);
+  // Publishes the toolpath of job 'job_id' (its G-code 'gcode_text', read as 'parsed') latched on
+  // ~toolpath, and moves it into 'copy' unless that is null.
+  void PublishToolpath(const nps::ParsedGcode& parsed, const std::string& gcode_text, const std::string& job_id,
+                       const nps::PrintConfig& config, Toolpath* copy);
 
   ros::NodeHandle nh_;
   ros::NodeHandle private_nh_;
+  std::string package_dir_;  // config/ and urdf/ are below it
   ros::ServiceServer slice_service_;
   ros::Publisher marker_pub_;
+  ros::Publisher toolpath_pub_;  // latched ~toolpath: the last job's moves
   tf2_ros::StaticTransformBroadcaster tf_broadcaster_;
   std::string frame_id_;
   std::string default_profile_;
