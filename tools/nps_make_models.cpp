@@ -18,8 +18,14 @@ void write_model(const std::filesystem::path& folder, const std::string& name, c
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: %s OUT_DIR\nwrites the thesis test models there as binary STL\n", argv[0]);
+  constexpr const char* kUsage = "usage: nps_make_models OUT_DIR\nwrites the thesis test models there as binary STL\n";
+  if (argc == 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  // An option where the folder belongs is a mistake, not a folder to create.
+  if (argc != 2 || argv[1][0] == '-') {
+    std::fputs(kUsage, stderr);
     return 2;
   }
   try {

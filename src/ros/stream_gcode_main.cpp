@@ -71,6 +71,12 @@ int main(int argc, char** argv) {
   std::vector<std::string> args;
   ros::removeROSArgs(argc, argv, args);
   args.erase(args.begin());
+  for (const std::string& arg : args) {
+    if (arg == "--help" || arg == "-h") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+  }
   Arguments parsed;
   if (const std::string error = ParseArguments(args, parsed); !error.empty()) {
     std::fprintf(stderr, "stream_gcode: %s\n%s", error.c_str(), kUsage);

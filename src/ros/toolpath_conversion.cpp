@@ -112,8 +112,10 @@ Toolpath ToToolpath(const nps::ParsedGcode& parsed, const std::string& gcode_tex
       segment.kind = ToolpathSegment::TRAVEL;
     } else if (move.is_retract) {
       segment.kind = ToolpathSegment::RETRACT;
-    } else {
+    } else if (move.is_unretract) {
       segment.kind = ToolpathSegment::UNRETRACT;
+    } else {
+      segment.kind = ToolpathSegment::TRAVEL;  // named an axis, moved nothing: a travel of length 0
     }
     segment.role = move.is_extrusion ? ToToolpathRole(move.type) : static_cast<uint8_t>(ToolpathSegment::ROLE_NONE);
     segment.width = move.width_mm * kMetresPerMm;
