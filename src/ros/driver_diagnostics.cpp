@@ -1,6 +1,7 @@
 // The printer driver's health as diagnostic_msgs/DiagnosticArray on /diagnostics.
 #include "nonplanar_slicer/ros/driver_diagnostics.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <utility>
@@ -49,20 +50,23 @@ void DriverDiagnostics::OnWritten(std::string_view bytes, double) {
     if (end == std::string_view::npos) end = bytes.size();
     const std::string_view line = bytes.substr(begin, end - begin);
     begin = end + 1;
-    const long long n = LineNumber(line);
-    if (n < 0) continue;
+    if (line.empty()) continue;
     ++lines_written_;
-    // "N0 M110 N0" (or a renumbering M110) starts the count again.
-    if (line.find("M110") != std::string_view::npos) {
-      highest_written_ = static_cast<std::uint64_t>(n);
+    // "M110 N<n>" (plain or numbered) renumbers the printer: the count starts again from n.
+    const auto renumber = line.find("M110 N");
+    if (renumber != std::string_view::npos) {
+      highest_written_ = static_cast<std::uint64_t>(std::max(0LL, LineNumber(line.substr(renumber + 5))));
       resend_requested_ = false;
+      last_ok_line_ = -1;
       continue;
     }
+    const long long n = LineNumber(line);
+    if (n < 0) continue;
     if (static_cast<std::uint64_t>(n) <= highest_written_) {
       ++lines_resent_;
       // Sent again although the printer asked for nothing: the host's reply timeout ran out, so
       // the printer's answer (or the line itself) was lost on the way.
-      if (!resend_requested_) ++lost_oks_;
+      if (!resend_requested_) ++reply_timeouts_;
     } else {
       highest_written_ = static_cast<std::uint64_t>(n);
     }
@@ -73,6 +77,12 @@ void DriverDiagnostics::OnWritten(std::string_view bytes, double) {
 void DriverDiagnostics::OnPrinterLine(std::string_view line) {
   const nps::driver::PrinterReply reply = nps::driver::parse_printer_reply(line);
   if (reply.ok) ++oks_;
+  if (reply.ok && reply.ok_line) {
+    const long long n = *reply.ok_line;
+    if (last_ok_line_ >= 0 && n > last_ok_line_ + 1) lost_oks_ += static_cast<std::uint64_t>(n - last_ok_line_ - 1);
+    // Lower: the printer was renumbered (M110) or restarted.
+    last_ok_line_ = n;
+  }
   if (reply.resend_line) {
     ++resend_requests_;
     resend_requested_ = true;
@@ -131,6 +141,7 @@ void DriverDiagnostics::PublishIfDue(const PrinterStatus& status, bool port_open
   Add(health, "oks", std::to_string(oks_));
   Add(health, "resend requests", std::to_string(resend_requests_));
   Add(health, "lines resent", std::to_string(lines_resent_));
+  Add(health, "reply timeouts", std::to_string(reply_timeouts_));
   Add(health, "lost oks", std::to_string(lost_oks_));
   Add(health, "last message", status.message);
 

@@ -25,6 +25,7 @@ import roslib.packages
 import rospkg
 import rospy
 import rostest
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from nonplanar_slicer.msg import GcodeChunk, PrinterStatus
 from sensor_msgs.msg import JointState
 from std_srvs.srv import Trigger
@@ -155,6 +156,36 @@ class StatusWatcher:
         return wait_for(found, timeout, "a status message with %s" % words)
 
 
+class DiagnosticsWatcher:
+    """Keeps every /diagnostics status of the driver on 'port' (as key -> value dicts)."""
+
+    def __init__(self, port):
+        self.lock = threading.Lock()
+        self.name = "printer_driver: " + port
+        self.reports = []
+        rospy.Subscriber("/diagnostics", DiagnosticArray, self.on_array, queue_size=100)
+
+    def on_array(self, array):
+        for status in array.status:
+            if status.name == self.name:
+                with self.lock:
+                    self.reports.append((status.level, {kv.key: kv.value for kv in status.values}))
+
+    def since(self, start):
+        with self.lock:
+            return self.reports[start:]
+
+    def count(self):
+        with self.lock:
+            return len(self.reports)
+
+    def next_report(self, timeout):
+        """The first report published from now on (they come once a second)."""
+        start = self.count()
+        wait_for(lambda: self.count() > start, timeout, "a /diagnostics report of %s" % self.name)
+        return self.since(start)[0]
+
+
 class PrinterTestCase(unittest.TestCase):
     """Starts the virtual printer and sets up the driver's topics and services."""
 
@@ -168,6 +199,7 @@ class PrinterTestCase(unittest.TestCase):
         cls.printer = VirtualPrinter(cls.port, cls.baud, cls.log_path, cls.stats_path,
                                      shlex.split(rospy.get_param("~printer_args", "")))
         cls.status = StatusWatcher()
+        cls.diagnostics = DiagnosticsWatcher(cls.port)
         cls.chunk_pub = rospy.Publisher("/printer/gcode", GcodeChunk, queue_size=100)
         for name in ("pause", "resume", "cancel", "emergency_stop"):
             rospy.wait_for_service("/printer/" + name, timeout=30)
@@ -245,6 +277,7 @@ class CleanStreamTest(PrinterTestCase):
         joints = []
         rospy.Subscriber("/printer/joint_states", JointState, joints.append, queue_size=10)
         start = self.log_length()
+        reports_start = self.diagnostics.count()
         rc, output = self.finish_stream(self.start_stream(path, "sliced"), 120)
         self.assertEqual(rc, 0, output)
         self.assert_printed_exactly(lines, start)
@@ -261,6 +294,20 @@ class CleanStreamTest(PrinterTestCase):
         self.assertAlmostEqual(final.position[0], 0.0, places=6)
         self.assertAlmostEqual(final.position[1], 0.0, places=6)
         self.assertAlmostEqual(final.position[2], (last_z + 0.5) / 1000.0, places=6)
+        # /diagnostics: a healthy link, the firmware's greeting, a line rate while printing.
+        level, values = self.diagnostics.next_report(5)
+        self.assertEqual(level, DiagnosticStatus.OK, values)
+        self.assertEqual(values["port open"], "true")
+        self.assertIn("Marlin", values["firmware"])
+        self.assertEqual(int(values["lines acknowledged"]), status.lines_acknowledged)
+        for key in ("resend requests", "lines resent", "reply timeouts", "lost oks"):
+            self.assertEqual(values[key], "0", "a clean link has no %s: %s" % (key, values))
+        # One ok per command sent (comment and blank lines are not sent), and M110 N0's.
+        self.assertGreater(int(values["oks"]), len(job_commands(lines)), values)
+        self.assertEqual(int(values["lines written"]), int(values["oks"]), values)
+        rates = [float(v["lines/s"]) for _, v in self.diagnostics.since(reports_start)]
+        self.assertGreater(max(rates), 100.0, "lines/s while printing at 2,000,000 baud: %s" % rates)
+        self.assertGreater(float(values["hotend target (C)"]), 0.0, "the job heats the nozzle: %s" % values)
 
     def test_2_chunks_of_another_job_or_beyond_the_room_are_refused(self):
         # A dwell keeps the job printing while the bad chunks arrive.
@@ -313,6 +360,9 @@ class CleanStreamTest(PrinterTestCase):
         status = missing.wait(lambda s: True, 10, "/missing/printer/status")
         self.assertEqual(status.state, "connecting")
         self.assertIn(rospy.get_param("/missing/printer_driver/port"), status.message)
+        level, values = DiagnosticsWatcher(rospy.get_param("/missing/printer_driver/port")).next_report(5)
+        self.assertEqual(level, DiagnosticStatus.WARN, values)
+        self.assertEqual(values["port open"], "false")
         rospy.wait_for_service("/missing/printer/pause", timeout=10)
         response = rospy.ServiceProxy("/missing/printer/pause", Trigger)()
         self.assertFalse(response.success)
@@ -336,9 +386,17 @@ class FaultyLinkTest(PrinterTestCase):
         self.printer.stop()
         with open(self.stats_path) as f:
             stats = f.read()
+        injected = {}
         for kind in ("checksum_error", "lost_ok", "busy", "disconnect"):
             count = re.search(r'"%s": *(\d+)' % kind, stats)
             self.assertTrue(count and int(count.group(1)) > 0, "no %s fault injected: %s" % (kind, stats))
+            injected[kind] = int(count.group(1))
+        # /diagnostics saw them: each garbled line asks for a resend; ADVANCED_OK's line numbers show
+        # the lost oks (no more than the printer dropped: an ok lost beside a resend leaves no gap).
+        _, values = self.diagnostics.next_report(5)
+        self.assertGreaterEqual(int(values["resend requests"]), injected["checksum_error"], values)
+        self.assertGreater(int(values["lost oks"]), 0, values)
+        self.assertLessEqual(int(values["lost oks"]), injected["lost_ok"], values)
 
 
 class ControlTest(PrinterTestCase):

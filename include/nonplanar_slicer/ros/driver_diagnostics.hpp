@@ -33,11 +33,15 @@ class DriverDiagnostics {
   std::string port_;
   std::string firmware_;              // from FIRMWARE_NAME: (M115) or the greeting after "start"
   bool greeting_expected_ = false;    // "start" was heard: the next echo names the firmware
-  std::uint64_t lines_written_ = 0;   // numbered lines, re-sent ones included
+  std::uint64_t lines_written_ = 0;   // lines, re-sent ones included
   std::uint64_t oks_ = 0;
   std::uint64_t resend_requests_ = 0;  // the printer asked for a line again (Resend:, rs)
   std::uint64_t lines_resent_ = 0;     // numbered lines written again, for any reason
-  std::uint64_t lost_oks_ = 0;         // lines sent again with no resend request: no answer came
+  // Lines sent again with no resend request: the reply timeout ran out, an ok (or the line) was lost.
+  std::uint64_t reply_timeouts_ = 0;
+  // Oks that never came, seen in ADVANCED_OK's line numbers: "ok N12" after "ok N10" lost 11's.
+  std::uint64_t lost_oks_ = 0;
+  long long last_ok_line_ = -1;       // N of the last ADVANCED_OK, -1 before any or after M110
   std::uint64_t highest_written_ = 0;  // the highest line number since the last M110
   bool resend_requested_ = false;      // a resend request came since the last write
   double last_publish_s_ = -1.0;
