@@ -394,6 +394,7 @@ class FaultyLinkTest(PrinterTestCase):
         # /diagnostics saw them: each garbled line asks for a resend; ADVANCED_OK's line numbers show
         # the lost oks (no more than the printer dropped: an ok lost beside a resend leaves no gap).
         _, values = self.diagnostics.next_report(5)
+        rospy.loginfo("diagnostics after the faults: %s; injected: %s", values, injected)
         self.assertGreaterEqual(int(values["resend requests"]), injected["checksum_error"], values)
         self.assertGreater(int(values["lost oks"]), 0, values)
         self.assertLessEqual(int(values["lost oks"]), injected["lost_ok"], values)
