@@ -32,4 +32,5 @@ int32 layer              # 0-based layer (;LAYER_CHANGE count - 1); -1 before th
 int32 surface_id         # the nonplanar surface an extrusion's shell belongs to (;NONPLANAR:);
                          # -1 if planar or not an extrusion
 float64 surface_depth    # m, how far that shell lies below its surface (0 if planar)
-uint32 gcode_line        # 1-based line of the G-code file this segment comes from
+uint32 gcode_line        # 1-based line of the G-code file this segment comes from (SET_POSITION:
+                         # the line of the move after the G28/G92)
