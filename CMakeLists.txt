@@ -221,7 +221,7 @@ endif()
 # build needs nothing else.
 add_custom_target(nps_tests_and_fuzzers DEPENDS ${NPS_TEST_TARGETS} ${NPS_FUZZ_TARGETS})
 
-install(TARGETS nps_slice nps_make_models nps_virtual_printer RUNTIME DESTINATION ${NPS_BIN_DESTINATION})
+install(TARGETS nps_slice nps_make_models nps_virtual_printer nps_check_tool RUNTIME DESTINATION ${NPS_BIN_DESTINATION})
 
 if(NPS_ROS)
 # What the nodes and launch files read at run time: from the install space they find it there
