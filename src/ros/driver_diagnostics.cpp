@@ -86,6 +86,9 @@ void DriverDiagnostics::OnPrinterLine(std::string_view line) {
   if (reply.resend_line) {
     ++resend_requests_;
     resend_requested_ = true;
+    // The lines behind a refused one are flushed unanswered and sent again: the oks' numbers go
+    // on from the refused line, and a jump across the request is no lost ok.
+    last_ok_line_ = -1;
   }
   const auto firmware = line.find("FIRMWARE_NAME:");
   if (firmware != std::string_view::npos) {

@@ -91,9 +91,11 @@ class SliceServiceTest(unittest.TestCase):
         model = os.path.join(roslib.packages.get_pkg_dir(PKG), "models", "quarter_sphere.stl")
         response = self.call(mesh_path=model)
         self.assertTrue(response.success, response.message)
-        accepted = [s for s in response.surfaces if s.verdict == "accepted"]
-        self.assertTrue(accepted, "expected an accepted surface, got %s" % response.surfaces)
-        top = accepted[0]
+        # Printed nonplanar: whole, or clipped where the head cannot reach (the rim, or all but
+        # its flattest part with the Ultimaker 2's 8 degree head).
+        printed = [s for s in response.surfaces if s.verdict in ("accepted", "clipped")]
+        self.assertTrue(printed, "expected a surface printed nonplanar, got %s" % response.surfaces)
+        top = printed[0]
         self.assertAlmostEqual(top.z_max, 0.040, delta=0.001)  # m
         self.assertGreater(top.z_min, 0.030)
         self.assertGreater(top.area, 1e-4)  # m^2: a few hundred mm^2
