@@ -119,44 +119,49 @@ int main(int argc, char** argv) {
               parsed.job_id.c_str());
   std::fflush(stdout);
 
-  using Outcome = nonplanar_slicer::GcodeStreamer::Outcome;
-  const auto started = std::chrono::steady_clock::now();
-  std::string last_state;
-  while (ros::ok()) {
-    const Outcome outcome = streamer.outcome();
-    if (outcome == Outcome::kDone) {
-      std::printf("stream_gcode: job '%s' done: %zu lines printed\n", parsed.job_id.c_str(), lines.size());
-      return 0;
-    }
-    if (outcome == Outcome::kFailed) {
-      std::fprintf(stderr, "stream_gcode: %s\n", streamer.failure().c_str());
-      return 1;
-    }
-    const auto status = streamer.last_status();
-    if (!status && std::chrono::steady_clock::now() - started > std::chrono::duration<double>(parsed.driver_timeout_s)) {
-      std::fprintf(stderr, "stream_gcode: no printer/status after %.0f s: is printer_driver_node running?\n",
-                   parsed.driver_timeout_s);
-      return 2;
-    }
-    // Tell the user when the print waits (paused, disconnected, another job).
-    if (status) {
-      const bool ours = status->job_id == parsed.job_id;
-      const bool driver_free = status->state == "idle" || status->state == "done" || status->state == "cancelled";
-      const std::string state = ours ? status->state
-                                : driver_free ? ""
-                                              : "waiting for job '" + status->job_id + "' (" + status->state + ")";
-      if (state != last_state && !state.empty() && state != "printing") {
-        std::printf("stream_gcode: %s%s%s\n", state.c_str(), status->message.empty() ? "" : ": ",
-                    status->message.c_str());
-        std::fflush(stdout);
+  // The spinner's thread calls into the streamer: it stops before the streamer is destroyed.
+  const int code = [&] {
+    using Outcome = nonplanar_slicer::GcodeStreamer::Outcome;
+    const auto started = std::chrono::steady_clock::now();
+    std::string last_state;
+    while (ros::ok()) {
+      const Outcome outcome = streamer.outcome();
+      if (outcome == Outcome::kDone) {
+        std::printf("stream_gcode: job '%s' done: %zu lines printed\n", parsed.job_id.c_str(), lines.size());
+        return 0;
       }
-      last_state = state;
+      if (outcome == Outcome::kFailed) {
+        std::fprintf(stderr, "stream_gcode: %s\n", streamer.failure().c_str());
+        return 1;
+      }
+      const auto status = streamer.last_status();
+      if (!status && std::chrono::steady_clock::now() - started > std::chrono::duration<double>(parsed.driver_timeout_s)) {
+        std::fprintf(stderr, "stream_gcode: no printer/status after %.0f s: is printer_driver_node running?\n",
+                     parsed.driver_timeout_s);
+        return 2;
+      }
+      // Tell the user when the print waits (paused, disconnected, another job).
+      if (status) {
+        const bool ours = status->job_id == parsed.job_id;
+        const bool driver_free = status->state == "idle" || status->state == "done" || status->state == "cancelled";
+        const std::string state = ours ? status->state
+                                  : driver_free ? ""
+                                                : "waiting for job '" + status->job_id + "' (" + status->state + ")";
+        if (state != last_state && !state.empty() && state != "printing") {
+          std::printf("stream_gcode: %s%s%s\n", state.c_str(), status->message.empty() ? "" : ": ",
+                      status->message.c_str());
+          std::fflush(stdout);
+        }
+        last_state = state;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  std::fprintf(stderr,
-               "stream_gcode: interrupted before job '%s' was done; the driver keeps printing what it has "
-               "and waits for the rest: call /printer/cancel to drop the job\n",
-               parsed.job_id.c_str());
-  return 1;
+    std::fprintf(stderr,
+                 "stream_gcode: interrupted before job '%s' was done; the driver keeps printing what it has "
+                 "and waits for the rest: call /printer/cancel to drop the job\n",
+                 parsed.job_id.c_str());
+    return 1;
+  }();
+  spinner.stop();
+  return code;
 }
