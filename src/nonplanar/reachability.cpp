@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
-#include <memory>
 
 #include "nonplanar_slicer/geometry/polygon_ops.hpp"
 #include "nonplanar_slicer/nonplanar/cell_grid.hpp"

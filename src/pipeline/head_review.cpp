@@ -1,10 +1,9 @@
 // The printhead as the pipeline asks it: underside, FCL review options, collisions in words.
 #include "nonplanar_slicer/pipeline/head_review.hpp"
 
-#include <cstdio>
-
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "nonplanar_slicer/collision/printer_underside.hpp"
 
