@@ -23,20 +23,10 @@ constexpr double kOverlapAreaMm2 = 0.01;
 std::string quoted(const JobPart& part) { return "'" + part.name + "'"; }
 
 void check_on_bed(const JobPart& part, const BoundingBox3& b, const PrintConfig& config) {
-  char text[400];
-  if (b.min.x() < -kToleranceMm || b.min.y() < -kToleranceMm || b.max.x() > config.bed_size_mm[0] + kToleranceMm ||
-      b.max.y() > config.bed_size_mm[1] + kToleranceMm) {
-    std::snprintf(text, sizeof text,
-                  " spans x %.2f..%.2f mm, y %.2f..%.2f mm, outside the bed (bed_size_mm = %.0f x %.0f); move it "
-                  "(translation_mm, or a pose) or let it be arranged (center_on_bed: true)",
-                  b.min.x(), b.max.x(), b.min.y(), b.max.y(), config.bed_size_mm[0], config.bed_size_mm[1]);
-    throw InputError("part " + quoted(part) + text);
-  }
-  if (b.max.z() > config.max_print_height_mm + kToleranceMm) {
-    std::snprintf(text, sizeof text, " is %.2f mm tall, above max_print_height_mm = %.1f", b.max.z(),
-                  config.max_print_height_mm);
-    throw InputError("part " + quoted(part) + text);
-  }
+  const BedFit fit = check_bed_fit(b, config);
+  if (fit.problem.empty()) return;
+  throw InputError("part " + quoted(part) + " " + fit.problem +
+                   (fit.off_bed ? "; move it (translation_mm, or a pose) or let it be arranged (center_on_bed: true)" : ""));
 }
 
 // Moves the parts in 'order' into rows across the bed, 'spacing' apart, and centres the group.

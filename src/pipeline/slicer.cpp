@@ -38,22 +38,10 @@ Placement placement_of(const PrintConfig& config) {
 }
 
 void check_fits_bed(const BoundingBox3& b, const PrintConfig& config) {
-  const double tolerance = 1e-6;
-  char message[512];
-  if (b.min.x() < -tolerance || b.min.y() < -tolerance || b.max.x() > config.bed_size_mm[0] + tolerance ||
-      b.max.y() > config.bed_size_mm[1] + tolerance) {
-    std::snprintf(message, sizeof message,
-                  "the placed part spans x %.2f..%.2f mm, y %.2f..%.2f mm, outside the bed "
-                  "(bed_size_mm = %.0f x %.0f); scale it down or move it",
-                  b.min.x(), b.max.x(), b.min.y(), b.max.y(), config.bed_size_mm[0], config.bed_size_mm[1]);
-    throw InputError(message);
-  }
-  if (b.max.z() > config.max_print_height_mm + tolerance) {
-    std::snprintf(message, sizeof message,
-                  "the part is %.2f mm tall, above max_print_height_mm = %.1f", b.max.z(),
-                  config.max_print_height_mm);
-    throw InputError(message);
-  }
+  const BedFit fit = check_bed_fit(b, config);
+  if (fit.problem.empty()) return;
+  if (fit.off_bed) throw InputError("the placed part " + fit.problem + "; scale it down or move it");
+  throw InputError("the part " + fit.problem);
 }
 
 std::string format_mm(double value) {
@@ -144,6 +132,23 @@ RoomPlan plan_nonplanar(const PrintConfig& c, const TriangleMesh& mesh, const He
 }
 
 }  // namespace
+
+BedFit check_bed_fit(const BoundingBox3& b, const PrintConfig& config) {
+  const double tolerance = 1e-6;
+  char text[400];
+  if (b.min.x() < -tolerance || b.min.y() < -tolerance || b.max.x() > config.bed_size_mm[0] + tolerance ||
+      b.max.y() > config.bed_size_mm[1] + tolerance) {
+    std::snprintf(text, sizeof text, "spans x %.2f..%.2f mm, y %.2f..%.2f mm, outside the bed (bed_size_mm = %.0f x %.0f)",
+                  b.min.x(), b.max.x(), b.min.y(), b.max.y(), config.bed_size_mm[0], config.bed_size_mm[1]);
+    return {true, text};
+  }
+  if (b.max.z() > config.max_print_height_mm + tolerance) {
+    std::snprintf(text, sizeof text, "is %.2f mm tall, above max_print_height_mm = %.1f", b.max.z(),
+                  config.max_print_height_mm);
+    return {false, text};
+  }
+  return {};
+}
 
 void place_part(TriangleMesh& mesh, const PrintConfig& config) {
   place_mesh(mesh, placement_of(config), Vec2(config.bed_size_mm[0], config.bed_size_mm[1]));

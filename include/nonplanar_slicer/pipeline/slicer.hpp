@@ -58,6 +58,15 @@ struct SliceResult {
 // translation), as Slicer::plan does.
 void place_part(TriangleMesh& mesh, const PrintConfig& config);
 
+// What keeps a placed part of bounds 'b' from printing on the bed of 'config': 'off_bed' with
+// "spans x .. mm, y .. mm, outside the bed (bed_size_mm = W x H)", or "is .. mm tall, above
+// max_print_height_mm = .."; an empty text when it fits. Callers add whose part and the advice.
+struct BedFit {
+  bool off_bed = false;
+  std::string problem;
+};
+BedFit check_bed_fit(const BoundingBox3& b, const PrintConfig& config);
+
 // Where the package's files (config/, urdf/) are: $NPS_SHARE_DIR, else the source tree built.
 std::string default_package_dir();
 // The printhead URDF 'config' names, as a path: absolute ones as they are, others below
