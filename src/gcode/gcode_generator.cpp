@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "nonplanar_slicer/config/option_table.hpp"
 #include "nonplanar_slicer/gcode/gcode_reader.hpp"
@@ -90,6 +91,13 @@ std::vector<HeadRing> head_rings(const HeadUnderside* head) {
   return rings;
 }
 
+// Where a travel goes: straight to its target, or up to 'cruise_z' (before the retract lift),
+// across and down.
+struct TravelPlan {
+  bool straight = false;
+  double cruise_z = 0.0;
+};
+
 // Writes one print: owns the writer and the state that spans layers (type, width, height).
 class GcodeGeneration {
  public:
@@ -135,6 +143,14 @@ class GcodeGeneration {
   // The slow-down and fan of every layer, decided from a first, timed run (empty: none).
   void set_cooling(std::vector<LayerCooling> cooling) { cooling_ = std::move(cooling); }
   const std::vector<GcodeMove>& moves() const { return writer_.moves(); }
+  // Only times the print: moves are recorded, no text is made.
+  void time_only() { writer_.set_text_wanted(false); }
+  void reserve_moves(std::size_t count) { writer_.reserve_moves(count); }
+  // The travels this generation planned, in order.
+  std::vector<TravelPlan> take_travels() { return std::move(travels_); }
+  // Takes every travel from 'travels' (of an earlier generation of the same layers) instead of
+  // the height map, which then stays empty.
+  void replay_travels(const std::vector<TravelPlan>* travels) { replay_ = travels; }
 
   void write_layer(const LayerToolpaths& layer, int position, int layer_total) {
     writer_.set_layer(position);
@@ -272,32 +288,50 @@ class GcodeGeneration {
     const Vec3 target = GcodeWriter::rounded(point);
     const Vec3 position = writer_.position();
     const bool known = writer_.position_known();
-    if (known && !is_long_travel(position, target) &&
-        printed_.move_stays_above(position, target, nozzle_radius_mm_)) {
+    const TravelPlan plan = plan_travel(position, target, known, layer_z);
+    if (plan.straight) {
       move_to(target, 0.0, config_.travel_speed_mm_s);
       return;
     }
     if (known) writer_.retract(config_.retract_length_mm, config_.retract_speed_mm_s);
     const double lift = writer_.retracted() ? config_.retract_lift_mm : 0.0;
-    double cruise = std::max(target.z(), layer_z);
-    if (known) {
-      const double highest = printed_.max_height_near(position, target, nozzle_radius_mm_);
-      if (highest > std::max(cruise, position.z())) cruise = highest + kTravelClearanceMm;
-      // The rest of the head, around the nozzle, over material beside the way.
-      for (const HeadRing& ring : head_rings_) {
-        // Small rings cell by cell; wide ones by blocks, which err on the high side.
-        const double highest_in_ring = ring.radius_mm <= kExactRingMm
-                                           ? printed_.max_height_near(position, target, ring.radius_mm)
-                                           : printed_.max_height_around(position, target, ring.radius_mm);
-        const double need = highest_in_ring - ring.lowest_mm;
-        if (need > std::max(cruise, position.z())) cruise = need + kTravelClearanceMm;
-      }
-    }
-    const double safe_z = known ? std::max(position.z(), cruise + lift) : cruise + lift;
+    const double safe_z = known ? std::max(position.z(), plan.cruise_z + lift) : plan.cruise_z + lift;
     if (!known || safe_z > position.z()) move_z(safe_z);
     move_to(Vec3(target.x(), target.y(), safe_z), 0.0, config_.travel_speed_mm_s);
     move_z(target.z());
     writer_.unretract(config_.retract_speed_mm_s);
+  }
+
+  // What a travel does, from the printed height map; a replaying generation takes it from
+  // the recording of an earlier one instead (speeds never change where a travel goes).
+  TravelPlan plan_travel(const Vec3& position, const Vec3& target, bool known, double layer_z) {
+    if (replay_) {
+      if (replay_next_ >= replay_->size()) throw std::logic_error("generate_gcode: travel replay ran out of travels");
+      return (*replay_)[replay_next_++];
+    }
+    TravelPlan plan;
+    if (known && !is_long_travel(position, target) &&
+        printed_.move_stays_above(position, target, nozzle_radius_mm_)) {
+      plan.straight = true;
+    } else {
+      double cruise = std::max(target.z(), layer_z);
+      if (known) {
+        const double highest = printed_.max_height_near(position, target, nozzle_radius_mm_);
+        if (highest > std::max(cruise, position.z())) cruise = highest + kTravelClearanceMm;
+        // The rest of the head, around the nozzle, over material beside the way.
+        for (const HeadRing& ring : head_rings_) {
+          // Small rings cell by cell; wide ones by blocks, which err on the high side.
+          const double highest_in_ring = ring.radius_mm <= kExactRingMm
+                                             ? printed_.max_height_near(position, target, ring.radius_mm)
+                                             : printed_.max_height_around(position, target, ring.radius_mm);
+          const double need = highest_in_ring - ring.lowest_mm;
+          if (need > std::max(cruise, position.z())) cruise = need + kTravelClearanceMm;
+        }
+      }
+      plan.cruise_z = cruise;
+    }
+    travels_.push_back(plan);
+    return plan;
   }
 
   void extrude(const ExtrusionPath& path, const LayerToolpaths& layer, bool first_layer) {
@@ -340,7 +374,7 @@ class GcodeGeneration {
       // width x height per millimetre of XY (see generate_gcode).
       const double length_xy = (target - from).head<2>().norm();
       move_to(target, length_xy * filament_per_mm, speed);
-      printed_.add_extrusion(from, target, 0.5 * path.width_mm);
+      if (!replay_) printed_.add_extrusion(from, target, 0.5 * path.width_mm);
     }
   }
 
@@ -363,6 +397,9 @@ class GcodeGeneration {
   const double z_speed_mm_s_;
   std::vector<GcodeMove> start_moves_;
   std::vector<HeadRing> head_rings_;
+  std::vector<TravelPlan> travels_;
+  const std::vector<TravelPlan>* replay_ = nullptr;
+  std::size_t replay_next_ = 0;
   std::string last_type_;
   std::string last_shell_ = "none";
   double last_width_mm_ = -1.0;
@@ -407,18 +444,31 @@ GcodeStats generate_gcode(const std::vector<LayerToolpaths>& layers, const Print
   const bool timed_first = cooling_needs_layer_times(cooling);
   // With cooling the layers are written twice: first to nowhere, to time them as planned.
   const double pass_share = timed_first ? 0.5 : 1.0;
+  // Every path point is a move; each travel adds up to five (retract, up, across, down, unretract).
+  std::size_t expected_moves = 64;
+  for (const LayerToolpaths& layer : layers)
+    for (const ExtrusionPath& path : layer.paths) expected_moves += path.points.size() + 5;
   std::vector<LayerCooling> cooling_plan;
+  std::vector<TravelPlan> travels;
   if (timed_first) {
     std::ostream discard(nullptr);
-    GcodeGeneration timing(config, discard, height_map, rings);
+    GcodeGeneration timing(config, discard, std::move(height_map), rings);
+    timing.time_only();
+    timing.reserve_moves(expected_moves);
     timing.write_start();
     for (int i = 0; i < layer_count; ++i) {
       report_progress(progress, {"gcode", pass_share * i / std::max(1, layer_count), i});
       timing.write_layer(layers[i], i, layer_count);
     }
     cooling_plan = plan_cooling(timing.moves(), layer_count, cooling, motion_limits_from(config));
+    travels = timing.take_travels();
+    height_map = PrintedHeightMap(Vec2(0, 0), Vec2(-1, -1), kHeightMapCellMm);
   }
+  // The slow-down changes speeds, never where the head goes: the written pass repeats the
+  // timed pass's travels instead of asking the height map again.
   GcodeGeneration generation(config, out, std::move(height_map), rings);
+  if (timed_first) generation.replay_travels(&travels);
+  generation.reserve_moves(expected_moves);
   generation.set_cooling(std::move(cooling_plan));
   generation.write_start();
   for (int i = 0; i < layer_count; ++i) {

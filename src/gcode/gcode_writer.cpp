@@ -2,6 +2,7 @@
 #include "nonplanar_slicer/gcode/gcode_writer.hpp"
 
 #include <cmath>
+#include <utility>
 
 #include "nonplanar_slicer/config/option_table.hpp"
 
@@ -33,7 +34,7 @@ Vec3 GcodeWriter::rounded(const Vec3& point) {
 }
 
 void GcodeWriter::write_line(const std::string& line) {
-  out_ << line << '\n';
+  if (text_wanted_) out_ << line << '\n';
   ++line_count_;
 }
 
@@ -84,9 +85,11 @@ void GcodeWriter::write_move(const Vec3& target, const std::array<bool, 3>& give
   for (int axis = 0; axis < 3; ++axis) {
     if (!given[axis]) continue;
     if (!axis_written_[axis] || target[axis] != position_[axis]) {
-      line += ' ';
-      line += kAxisLetters[axis];
-      line += format_number(target[axis], kCoordinateDecimals);
+      if (text_wanted_) {
+        line += ' ';
+        line += kAxisLetters[axis];
+        line += format_number(target[axis], kCoordinateDecimals);
+      }
       moves_axis = true;
     }
   }
@@ -95,14 +98,14 @@ void GcodeWriter::write_move(const Vec3& target, const std::array<bool, 3>& give
   const double written_after = round_to(e_exact_ + filament_mm, kExtrusionDecimals);
   const double filament_written = written_after - written_before;
   e_exact_ += filament_mm;
-  if (filament_written != 0.0) {
+  if (filament_written != 0.0 && text_wanted_) {
     line += " E";
     line += format_number(relative_e_ ? filament_written : written_after, kExtrusionDecimals);
   }
   if (!moves_axis && filament_written == 0.0) return;
   const double feedrate_mm_min = std::round(feedrate_mm_s * 60.0);
   if (feedrate_mm_min != feedrate_mm_min_) {
-    line += " F" + format_number(feedrate_mm_min, 0);
+    if (text_wanted_) line += " F" + format_number(feedrate_mm_min, 0);
     feedrate_mm_min_ = feedrate_mm_min;
   }
   write_line(line);
@@ -125,7 +128,7 @@ void GcodeWriter::write_move(const Vec3& target, const std::array<bool, 3>& give
   move.width_mm = width_mm_;
   move.layer = layer_;
   move.line = static_cast<int>(line_count_);
-  moves_.push_back(move);
+  moves_.push_back(std::move(move));
 }
 
 }  // namespace nps

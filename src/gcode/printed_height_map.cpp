@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace nps {
 
@@ -14,12 +15,47 @@ constexpr double kNothing = -std::numeric_limits<double>::infinity();
 // (what every planar layer does) must count as above it.
 constexpr double kToleranceMm = 1e-6;
 
-double distance_to_segment(const Vec2& point, const Vec2& a, const Vec2& b) {
-  const Vec2 ab = b - a;
-  const double length_sq = ab.squaredNorm();
-  if (length_sq == 0.0) return (point - a).norm();
-  const double t = std::clamp((point - a).dot(ab) / length_sq, 0.0, 1.0);
-  return (point - (a + t * ab)).norm();
+// Narrows [lo, hi] to the x where the line at height 'y' meets the points within 'reach' of
+// the segment a..b (a capsule: convex, so what it leaves of the line is one interval).
+// False when the line misses it.
+bool capsule_row(const Vec2& a, const Vec2& b, double reach, double y, double& lo, double& hi) {
+  double first = std::numeric_limits<double>::infinity(), last = -first;
+  for (const Vec2* end : {&a, &b}) {  // the two end discs
+    const double dy = y - end->y();
+    const double half_sq = reach * reach - dy * dy;
+    if (half_sq < 0.0) continue;
+    const double half = std::sqrt(half_sq);
+    first = std::min(first, end->x() - half);
+    last = std::max(last, end->x() + half);
+  }
+  const Vec2 d = b - a;
+  const double length = d.norm();
+  if (length > 0.0) {  // the band along the segment: |n.(p - a)| <= reach, 0 <= u.(p - a) <= length
+    const Vec2 u = d / length, n(-u.y(), u.x());
+    double band_lo = -std::numeric_limits<double>::infinity(), band_hi = -band_lo;
+    bool empty = false;
+    // c0 + c1 * x within [low, high], for p = (x, y).
+    const auto clip = [&](double c0, double c1, double low, double high) {
+      if (c1 == 0.0) {
+        if (c0 < low || c0 > high) empty = true;
+        return;
+      }
+      double x0 = (low - c0) / c1, x1 = (high - c0) / c1;
+      if (x0 > x1) std::swap(x0, x1);
+      band_lo = std::max(band_lo, x0);
+      band_hi = std::min(band_hi, x1);
+    };
+    clip(n.x() * -a.x() + n.y() * (y - a.y()), n.x(), -reach, reach);
+    clip(u.x() * -a.x() + u.y() * (y - a.y()), u.x(), 0.0, length);
+    if (!empty && band_lo <= band_hi) {
+      first = std::min(first, band_lo);
+      last = std::max(last, band_hi);
+    }
+  }
+  if (first > last) return false;
+  lo = first;
+  hi = last;
+  return true;
 }
 
 }  // namespace
@@ -56,24 +92,26 @@ void PrintedHeightMap::for_each_cell_near(const Vec3& from, const Vec3& to, doub
   if (height_.empty()) return;
   const double reach = radius_mm + 0.5 * std::sqrt(2.0) * cell_mm_;
   const double length_xy = (to - from).head<2>().norm();
-  const int pieces = std::max(1, static_cast<int>(std::ceil(length_xy / cell_mm_)));
+  // A level segment is one piece: its lowest and highest Z are the same everywhere.
+  const int pieces = from.z() == to.z() ? 1 : std::max(1, static_cast<int>(std::ceil(length_xy / cell_mm_)));
   for (int piece = 0; piece < pieces; ++piece) {
     const Vec3 a = from + (to - from) * (static_cast<double>(piece) / pieces);
     const Vec3 b = from + (to - from) * (static_cast<double>(piece + 1) / pieces);
     const double low = std::min(a.z(), b.z());
     const double high = std::max(a.z(), b.z());
-    const Vec2 lo = a.head<2>().cwiseMin(b.head<2>()) - Vec2(reach, reach) - origin_;
-    const Vec2 hi = a.head<2>().cwiseMax(b.head<2>()) + Vec2(reach, reach) - origin_;
-    const int column_begin = std::max(0, static_cast<int>(std::floor(lo.x() / cell_mm_)));
-    const int column_end = std::min(columns_ - 1, static_cast<int>(std::floor(hi.x() / cell_mm_)));
-    const int row_begin = std::max(0, static_cast<int>(std::floor(lo.y() / cell_mm_)));
-    const int row_end = std::min(rows_ - 1, static_cast<int>(std::floor(hi.y() / cell_mm_)));
+    const Vec2 a_local = a.head<2>() - origin_, b_local = b.head<2>() - origin_;
+    const double y_lo = std::min(a_local.y(), b_local.y()) - reach;
+    const double y_hi = std::max(a_local.y(), b_local.y()) + reach;
+    const int row_begin = std::max(0, static_cast<int>(std::floor(y_lo / cell_mm_)));
+    const int row_end = std::min(rows_ - 1, static_cast<int>(std::floor(y_hi / cell_mm_)));
     for (int row = row_begin; row <= row_end; ++row) {
-      for (int column = column_begin; column <= column_end; ++column) {
-        const Vec2 centre = origin_ + Vec2(column + 0.5, row + 0.5) * cell_mm_;
-        if (distance_to_segment(centre, a.head<2>(), b.head<2>()) > reach) continue;
-        visit(static_cast<std::size_t>(row) * columns_ + column, low, high);
-      }
+      double x_lo, x_hi;
+      if (!capsule_row(a_local, b_local, reach, (row + 0.5) * cell_mm_, x_lo, x_hi)) continue;
+      // Cells whose centre (column + 0.5) * cell lies in [x_lo, x_hi].
+      const int column_begin = std::max(0, static_cast<int>(std::ceil(x_lo / cell_mm_ - 0.5)));
+      const int column_end = std::min(columns_ - 1, static_cast<int>(std::floor(x_hi / cell_mm_ - 0.5)));
+      const std::size_t row_start = static_cast<std::size_t>(row) * columns_;
+      for (int column = column_begin; column <= column_end; ++column) visit(row_start + column, low, high);
     }
   }
 }

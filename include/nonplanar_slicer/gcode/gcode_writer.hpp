@@ -17,6 +17,12 @@ class GcodeWriter {
  public:
   GcodeWriter(std::ostream& out, bool relative_e);
 
+  // false: only the moves are recorded and lines counted; no text is made (a pass that only
+  // times the print).
+  void set_text_wanted(bool wanted) { text_wanted_ = wanted; }
+  // Room for 'count' recorded moves, so a long print does not copy them over and over.
+  void reserve_moves(std::size_t count) { moves_.reserve(count); }
+
   // Writes 'text' as it is, one line per '\n' (a missing final newline is added).
   void write_lines(const std::string& text);
   void write_line(const std::string& line);
@@ -58,6 +64,7 @@ class GcodeWriter {
 
   std::ostream& out_;
   bool relative_e_;
+  bool text_wanted_ = true;
   Vec3 position_;
   std::array<bool, 3> axis_written_ = {false, false, false};
   double e_exact_ = 0.0;      // the E register, unrounded, since the last reset
