@@ -2,6 +2,7 @@
 #include "shape_underside.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -15,26 +16,83 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Clips the triangle 'a, b, c' to the XY rectangle 'lo'..'hi' and returns the lowest Z of what
 // is left (+infinity: nothing). A plane's lowest point over a polygon is one of its corners.
 double lowest_over_rect(const Vec3& a, const Vec3& b, const Vec3& c, const Vec2& lo, const Vec2& hi) {
-  std::vector<Vec3> poly = {a, b, c}, next;
+  // A triangle clipped by four sides has at most 7 corners; fixed arrays keep the clip, run
+  // for every cell under every triangle of a link's mesh, free of allocations.
+  std::array<Vec3, 8> poly = {a, b, c}, next;
+  std::size_t count = 3;
   for (int side = 0; side < 4; ++side) {
     const int axis = side / 2;
     const double bound = side % 2 == 0 ? lo[axis] : hi[axis];
     const double sign = side % 2 == 0 ? 1.0 : -1.0;  // inside: sign * (p - bound) >= 0
-    next.clear();
-    for (std::size_t i = 0; i < poly.size(); ++i) {
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < count; ++i) {
       const Vec3& p = poly[i];
-      const Vec3& q = poly[(i + 1) % poly.size()];
+      const Vec3& q = poly[(i + 1) % count];
       const double dp = sign * (p[axis] - bound), dq = sign * (q[axis] - bound);
-      if (dp >= 0.0) next.push_back(p);
-      if ((dp >= 0.0) != (dq >= 0.0)) next.push_back(p + (q - p) * (dp / (dp - dq)));
+      if (dp >= 0.0) next[kept++] = p;
+      if ((dp >= 0.0) != (dq >= 0.0)) next[kept++] = p + (q - p) * (dp / (dp - dq));
     }
     poly.swap(next);
-    if (poly.empty()) return kInf;
+    count = kept;
+    if (count == 0) return kInf;
   }
   double lowest = kInf;
-  for (const Vec3& p : poly) lowest = std::min(lowest, p.z());
+  for (std::size_t i = 0; i < count; ++i) lowest = std::min(lowest, poly[i].z());
   return lowest;
 }
+
+// How a triangle's XY projection lies over a rectangle, from its edges' sides at the corners:
+// most cells under a large triangle are wholly inside or outside it and need no clipping.
+class TriangleCover {
+ public:
+  enum Result { kMisses, kCovers, kPartly };
+
+  TriangleCover(const Vec3& a, const Vec3& b, const Vec3& c) {
+    const Vec2 p[3] = {a.head<2>(), b.head<2>(), c.head<2>()};
+    const double area2 = (p[1] - p[0]).x() * (p[2] - p[0]).y() - (p[1] - p[0]).y() * (p[2] - p[0]).x();
+    // Seen edge-on from above (a wall), or too thin to tell inside from out: clip it.
+    flat_ = std::abs(area2) < 1e-12;
+    if (flat_) return;
+    const double sign = area2 > 0.0 ? 1.0 : -1.0;  // inside: on the left of each edge, counter-clockwise
+    for (int e = 0; e < 3; ++e) {
+      const Vec2& from = p[e];
+      const Vec2& to = p[(e + 1) % 3];
+      normal_[e] = sign * Vec2(-(to - from).y(), (to - from).x());
+      offset_[e] = -normal_[e].dot(from);
+    }
+    // z = slope . xy + z0 over the triangle's plane.
+    const Vec3 n = (b - a).cross(c - a);
+    slope_ = Vec2(-n.x() / n.z(), -n.y() / n.z());
+    z0_ = a.z() - slope_.dot(a.head<2>());
+  }
+
+  Result of(const Vec2& lo, const Vec2& hi) const {
+    if (flat_) return kPartly;
+    const Vec2 corners[4] = {lo, Vec2(hi.x(), lo.y()), hi, Vec2(lo.x(), hi.y())};
+    bool all_inside = true;
+    for (int e = 0; e < 3; ++e) {
+      int inside = 0;
+      for (const Vec2& corner : corners) inside += normal_[e].dot(corner) + offset_[e] >= 0.0 ? 1 : 0;
+      if (inside == 0) return kMisses;  // the whole cell beyond one edge
+      all_inside &= inside == 4;
+    }
+    return all_inside ? kCovers : kPartly;
+  }
+
+  // The plane's lowest point over a rectangle wholly inside: one of its corners.
+  double lowest_at_corners(const Vec2& lo, const Vec2& hi) const {
+    const double x = slope_.x() >= 0.0 ? lo.x() : hi.x();
+    const double y = slope_.y() >= 0.0 ? lo.y() : hi.y();
+    return slope_.dot(Vec2(x, y)) + z0_;
+  }
+
+ private:
+  bool flat_ = false;
+  Vec2 normal_[3];
+  double offset_[3] = {0.0, 0.0, 0.0};
+  Vec2 slope_ = Vec2::Zero();
+  double z0_ = 0.0;
+};
 
 }  // namespace
 
@@ -71,11 +129,17 @@ CellPatch lowest_over_cells(const fcl::CollisionObjectd& object, const Vec2& min
     int tc0, tc1, tr0, tr1;
     cell_range(lo.x(), hi.x(), min_xy.x(), columns, tc0, tc1);
     cell_range(lo.y(), hi.y(), min_xy.y(), rows, tr0, tr1);
+    const TriangleCover cover(a, b, c);
     for (int r = tr0; r <= tr1; ++r) {
       for (int cc = tc0; cc <= tc1; ++cc) {
         const Vec2 cell_lo = min_xy + Vec2(cc, r) * cell_mm;
+        const Vec2 cell_hi = cell_lo + Vec2::Constant(cell_mm);
         double& low = patch.lowest[static_cast<std::size_t>(r - patch.r0) * patch.columns + (cc - patch.c0)];
-        low = std::min(low, lowest_over_rect(a, b, c, cell_lo, cell_lo + Vec2::Constant(cell_mm)));
+        switch (cover.of(cell_lo, cell_hi)) {
+          case TriangleCover::kMisses: break;
+          case TriangleCover::kCovers: low = std::min(low, cover.lowest_at_corners(cell_lo, cell_hi)); break;
+          case TriangleCover::kPartly: low = std::min(low, lowest_over_rect(a, b, c, cell_lo, cell_hi)); break;
+        }
       }
     }
   }

@@ -67,4 +67,24 @@ ExPolygons cells_to_polygons(const CellGrid& grid, const std::vector<char>& mark
   return union_ex(rectangles);
 }
 
+MarkedCellCounts::MarkedCellCounts(const CellGrid& grid, const std::vector<char>& marked)
+    : columns_(grid.columns), rows_(grid.rows), sums_(static_cast<std::size_t>(grid.columns + 1) * (grid.rows + 1), 0) {
+  const std::size_t stride = static_cast<std::size_t>(columns_) + 1;
+  for (int y = 0; y < rows_; ++y) {
+    long row = 0;
+    for (int x = 0; x < columns_; ++x) {
+      row += marked[grid.index(x, y)] ? 1 : 0;
+      sums_[(y + 1) * stride + x + 1] = sums_[y * stride + x + 1] + row;
+    }
+  }
+}
+
+long MarkedCellCounts::around(int x, int y, int r) const {
+  const int x0 = std::max(0, x - r), x1 = std::min(columns_, x + r + 1);
+  const int y0 = std::max(0, y - r), y1 = std::min(rows_, y + r + 1);
+  if (x0 >= x1 || y0 >= y1) return 0;
+  const std::size_t stride = static_cast<std::size_t>(columns_) + 1;
+  return sums_[y1 * stride + x1] - sums_[y0 * stride + x1] - sums_[y1 * stride + x0] + sums_[y0 * stride + x0];
+}
+
 }  // namespace nps

@@ -30,6 +30,26 @@ HeadBlocks::HeadBlocks(const HeadUnderside& head) : head_(head) {
     }
 }
 
+HeadReach::HeadReach(const HeadUnderside& head)
+    : lowest_beyond_(static_cast<std::size_t>(head.radius_cells()) + 1, HeadUnderside::kNone) {
+  const int r = head.radius_cells();
+  for (int dy = -r; dy <= r; ++dy)
+    for (int dx = -r; dx <= r; ++dx) {
+      float& low = lowest_beyond_[static_cast<std::size_t>(std::max(std::abs(dx), std::abs(dy)))];
+      low = std::min(low, head.lowest(dx, dy));
+    }
+  for (int c = r - 1; c >= 0; --c)
+    lowest_beyond_[static_cast<std::size_t>(c)] =
+        std::min(lowest_beyond_[static_cast<std::size_t>(c)], lowest_beyond_[static_cast<std::size_t>(c) + 1]);
+}
+
+int HeadReach::cells_within(float rise_mm) const {
+  // lowest_beyond_ does not fall with the distance: the last distance still below 'rise_mm'.
+  const auto first_clear = std::upper_bound(lowest_beyond_.begin(), lowest_beyond_.end(), rise_mm,
+                                            [](float rise, float low) { return low >= rise; });
+  return static_cast<int>(first_clear - lowest_beyond_.begin()) - 1;
+}
+
 MaterialHeights::MaterialHeights(const CellGrid& grid)
     : grid_(grid),
       block_columns_((grid.columns + HeadBlocks::kBlock - 1) / HeadBlocks::kBlock),
@@ -37,18 +57,42 @@ MaterialHeights::MaterialHeights(const CellGrid& grid)
       heights_(grid.size(), kNoMaterial),
       block_max_(static_cast<std::size_t>(block_columns_) * block_rows_, kNoMaterial) {}
 
-void MaterialHeights::refresh_blocks() {
+void MaterialHeights::refresh_blocks_over(const std::vector<int>& cells) {
+  constexpr int B = HeadBlocks::kBlock;
+  std::vector<char> stale(block_max_.size(), 0);
+  for (int q : cells) stale[static_cast<std::size_t>((q / grid_.columns) / B) * block_columns_ + (q % grid_.columns) / B] = 1;
+  for (std::size_t b = 0; b < stale.size(); ++b) {
+    if (!stale[b]) continue;
+    const int bx = static_cast<int>(b) % block_columns_, by = static_cast<int>(b) / block_columns_;
+    float m = kNoMaterial;
+    for (int y = by * B; y < std::min(grid_.rows, (by + 1) * B); ++y)
+      for (int x = bx * B; x < std::min(grid_.columns, (bx + 1) * B); ++x) m = std::max(m, heights_[grid_.index(x, y)]);
+    block_max_[b] = m;
+  }
+  highest_ = kNoMaterial;
+  for (float m : block_max_) highest_ = std::max(highest_, m);
+}
+
+void MaterialHeights::raise(std::size_t q, float top) {
+  if (top <= heights_[q]) return;
+  heights_[q] = top;
+  const int x = static_cast<int>(q % static_cast<std::size_t>(grid_.columns));
+  const int y = static_cast<int>(q / static_cast<std::size_t>(grid_.columns));
+  float& m = block_max_[static_cast<std::size_t>(y / HeadBlocks::kBlock) * block_columns_ + x / HeadBlocks::kBlock];
+  m = std::max(m, top);
+  highest_ = std::max(highest_, top);
+}
+
+void MaterialHeights::note_raised(int y, int x0, int x1, float top) {
+  float* row = &block_max_[static_cast<std::size_t>(y / HeadBlocks::kBlock) * block_columns_];
+  for (int b = x0 / HeadBlocks::kBlock; b <= x1 / HeadBlocks::kBlock; ++b) row[b] = std::max(row[b], top);
+  highest_ = std::max(highest_, top);
+}
+
+void MaterialHeights::clear() {
+  std::fill(heights_.begin(), heights_.end(), kNoMaterial);
   std::fill(block_max_.begin(), block_max_.end(), kNoMaterial);
   highest_ = kNoMaterial;
-  for (int y = 0; y < grid_.rows; ++y) {
-    float* row_max = &block_max_[static_cast<std::size_t>(y / HeadBlocks::kBlock) * block_columns_];
-    const float* h = &heights_[grid_.index(0, y)];
-    for (int x = 0; x < grid_.columns; ++x) {
-      float& m = row_max[x / HeadBlocks::kBlock];
-      m = std::max(m, h[x]);
-    }
-  }
-  for (float m : block_max_) highest_ = std::max(highest_, m);
 }
 
 float MaterialHeights::max_of_2x2(int bx, int by) const {
@@ -94,19 +138,26 @@ void find_head_hits(const MaterialHeights& material, const HeadBlocks& head, con
       // starting at a block corner, so within 2 x 2 blocks.
       const float top = material.max_of_2x2(block.first + b.dx0 / B, block.second + b.dy0 / B);
       if (top - b.lowest <= block_tip) continue;
+      // The head block's offsets that lie on the underside's grid.
+      const int r = under.radius_cells();
+      const int dy_first = std::max(b.dy0, -r), dy_last = std::min(b.dy0 + B - 1, r);
+      const int dx_first = std::max(b.dx0, -r), dx_last = std::min(b.dx0 + B - 1, r);
       for (std::size_t k = 0; k < open.size();) {
         const std::size_t i = static_cast<std::size_t>(open[k]);
         const int px = points[i] % grid.columns, py = points[i] / grid.columns;
         const float z = tip_z[i];
+        // ... and whose cells lie on the material grid.
+        const int x_first = std::max(dx_first, -px), x_last = std::min(dx_last, grid.columns - 1 - px);
         int part = -1;
-        for (int dy = b.dy0; dy < b.dy0 + B && part < 0; ++dy) {
-          const int qy = py + dy;
-          if (qy < 0 || qy >= grid.rows) continue;
-          for (int dx = b.dx0; dx < b.dx0 + B; ++dx) {
-            const int qx = px + dx;
-            if (qx < 0 || qx >= grid.columns) continue;
-            const float u = under.lowest(dx, dy);
-            if (heights[grid.index(qx, qy)] > z + u) {
+        for (int dy = std::max(dy_first, -py); dy <= std::min(dy_last, grid.rows - 1 - py) && part < 0; ++dy) {
+          const float* u = under.lowest_row(dy) + r;      // at dx
+          const float* h = &heights[grid.index(px, py + dy)];  // at dx
+          // No early exit: the whole row is compared at once (vectorised), hits are rare.
+          bool hit = false;
+          for (int dx = x_first; dx <= x_last; ++dx) hit |= h[dx] > z + u[dx];
+          if (!hit) continue;
+          for (int dx = x_first; dx <= x_last; ++dx) {
+            if (h[dx] > z + u[dx]) {
               part = under.part(dx, dy);
               break;
             }

@@ -16,7 +16,6 @@
 namespace nps {
 namespace {
 
-constexpr float kNoMaterial = -HeadUnderside::kNone;
 // Material beyond the part's bounds does not exist; a margin keeps the border cells honest.
 constexpr double kGridMarginMm = 1.0;
 // How far the slices may stand out of a surface's projection by rounding (the old cone check's
@@ -87,7 +86,10 @@ class ReachabilityWalk {
         planar_(grid),
         test_(grid),
         owner_(grid.size(), -1),
-        owner_cell_(grid.size(), -1) {
+        owner_cell_(grid.size(), -1),
+        reach_(wide_head.head()),
+        cut_in_pass_(grid.size(), 0),
+        changed_(grid.size(), 0) {
     for (const ExPolygons& slice : slices) rasters_.push_back(rasterize(grid, slice));
     for (std::size_t s = 0; s < surfaces.size(); ++s) {
       const SurfaceCells& sc = surfaces[s];
@@ -101,6 +103,14 @@ class ReachabilityWalk {
         events_.push_back({std::max(0, sc.home - shell), static_cast<int>(s), shell});
     }
     mark_buried(layers, options.shell_height_mm);
+    // The highest material can stand while layer j prints: its top, or a shell printed by then.
+    ceiling_.resize(layers.size());
+    for (std::size_t j = 0; j < layers.size(); ++j) {
+      ceiling_[j] = static_cast<float>(layers[j].top_z_mm);
+      for (const SurfaceCells& sc : surfaces)
+        if (sc.home - options.shells + 1 <= static_cast<int>(j))
+          ceiling_[j] = std::max(ceiling_[j], static_cast<float>(sc.surface->z_max_mm));
+    }
     // The print order of plan_once: by layer, the deeper shells of a layer first.
     std::stable_sort(events_.begin(), events_.end(), [](const ShellEvent& a, const ShellEvent& b) {
       return a.layer != b.layer ? a.layer < b.layer : a.shell > b.shell;
@@ -129,8 +139,15 @@ class ReachabilityWalk {
   }
 
   bool run() {
-    std::fill(all_.heights().begin(), all_.heights().end(), kNoMaterial);
-    std::fill(planar_.heights().begin(), planar_.heights().end(), kNoMaterial);
+    // After the first pass a point's answer can only change where material near it did: where
+    // a stack was cut since the pass before (see check_shell).
+    if (passes_++ > 0) {
+      changed_ = cut_in_pass_;
+      counts_valid_ = false;
+    }
+    std::fill(cut_in_pass_.begin(), cut_in_pass_.end(), 0);
+    all_.clear();
+    planar_.clear();
     bool changed = false;
     std::size_t next = 0;
     const double thickness = options_.shells * options_.shell_height_mm;
@@ -159,6 +176,7 @@ class ReachabilityWalk {
         all_.heights()[q] = std::max(all_.heights()[q], top);
         planar_.heights()[q] = std::max(planar_.heights()[q], top);
       }
+      all_.note_raised(run.y, run.x0, run.x1, top);
     }
   }
 
@@ -167,31 +185,57 @@ class ReachabilityWalk {
   bool check_shell(const ShellEvent& e) {
     SurfaceCells& sc = surfaces_[static_cast<std::size_t>(e.surface)];
     const float depth = static_cast<float>(e.shell * options_.shell_height_mm);
+    changed_top_ = false;
     std::vector<int> points, local;
     std::vector<float> tips;
+    const bool again = passes_ > 1;
+    if (again && !counts_valid_) {
+      changed_counts_ = MarkedCellCounts(grid_, changed_);
+      counts_valid_ = true;
+    }
+    const float ceiling = ceiling_[static_cast<std::size_t>(e.layer)];
     for (std::size_t k = 0; k < sc.cells.size(); ++k) {
       if (!sc.tested[k] || !sc.kept[k] || (e.shell > 0 && sc.lower_blocked[static_cast<std::size_t>(e.shell)][k]))
         continue;
+      const float tip = sc.height[k] - depth - sc.tip_allowance;
+      // The head comes no lower than the highest material can stand farther out than 'near'.
+      const int near = reach_.cells_within(ceiling - tip);
+      if (near < 0) continue;
+      // It passed in the pass before, and nothing near it has changed since: it passes again
+      // (material and the head's cells are both known to a cell, hence one more).
+      if (again && changed_counts_.around(sc.cells[k] % grid_.columns, sc.cells[k] / grid_.columns, near + 1) == 0)
+        continue;
       points.push_back(sc.cells[k]);
       local.push_back(static_cast<int>(k));
-      tips.push_back(sc.height[k] - depth - sc.tip_allowance);
+      tips.push_back(tip);
     }
+    if (!points.empty()) test_points(e, sc, depth, points, local, tips);
+    // The shell is printed now (where its surface is kept: a hole of a lower shell still
+    // counts, which errs on the side of more material).
+    for (std::size_t k = 0; k < sc.cells.size(); ++k)
+      if (sc.kept[k]) all_.raise(static_cast<std::size_t>(sc.cells[k]), sc.height[k] - depth);
+    return changed_top_;
+  }
+
+  // The head at 'points' (cells 'local' of 'sc', tips at 'tips') against what is printed
+  // before shell 'e'; cuts or blocks where it meets material.
+  void test_points(const ShellEvent& e, SurfaceCells& sc, float depth, const std::vector<int>& points,
+                   const std::vector<int>& local, std::vector<float>& tips) {
     // Everything printed before, but the surface's own stack: its shells are judged below, as
     // one surface against itself (the shell printed now stands highest of them everywhere).
-    test_.heights() = all_.heights();
+    test_ = all_;
     for (std::size_t k = 0; k < sc.cells.size(); ++k) {
       const auto q = static_cast<std::size_t>(sc.cells[k]);
       if (sc.kept[k] && owner_[q] == e.surface) test_.heights()[q] = planar_.heights()[q];
     }
-    test_.refresh_blocks();
+    test_.refresh_blocks_over(sc.cells);
     std::vector<int> hits(points.size(), -1);
     find_head_hits(test_, wide_head_, points, tips, hits);
     if (e.shell == 0) {
       // The surface against itself: every shell lies at the same depth under it.
-      std::fill(test_.heights().begin(), test_.heights().end(), kNoMaterial);
+      test_.clear();
       for (std::size_t k = 0; k < sc.cells.size(); ++k)
-        if (sc.kept[k]) test_.heights()[static_cast<std::size_t>(sc.cells[k])] = sc.height[k];
-      test_.refresh_blocks();
+        if (sc.kept[k]) test_.raise(static_cast<std::size_t>(sc.cells[k]), sc.height[k]);
       for (std::size_t i = 0; i < tips.size(); ++i) tips[i] += depth;
       // Both are the same smooth surface, known at the cell centres: no widening; it rises by
       // at most its height range and its steepest slope (from cell centre to cell centre, the
@@ -200,7 +244,6 @@ class ReachabilityWalk {
       const float slope = static_cast<float>(std::tan(sc.surface->max_slope_deg * M_PI / 180.0));
       find_head_hits(test_, head_, points, tips, hits, rise, slope, sc.tip_allowance);
     }
-    bool changed = false;
     const double cell_area = grid_.cell_mm * grid_.cell_mm;
     for (std::size_t i = 0; i < points.size(); ++i) {
       if (hits[i] < 0) continue;
@@ -209,19 +252,11 @@ class ReachabilityWalk {
         sc.lower_blocked[static_cast<std::size_t>(e.shell)][k] = 1;
         continue;
       }
-      changed = true;
+      changed_top_ = true;
       sc.cut_by_part[head_.head().part_names()[static_cast<std::size_t>(hits[i])]] += cell_area;
       if (sc.first_cut_layer < 0 || e.layer < sc.first_cut_layer) sc.first_cut_layer = e.layer;
       cut_with_neighbours(e.surface, k);
     }
-    // The shell is printed now (where its surface is kept: a hole of a lower shell still
-    // counts, which errs on the side of more material).
-    for (std::size_t k = 0; k < sc.cells.size(); ++k) {
-      if (!sc.kept[k]) continue;
-      float& h = all_.heights()[static_cast<std::size_t>(sc.cells[k])];
-      h = std::max(h, sc.height[k] - depth);
-    }
-    return changed;
   }
 
   // Cuts cell 'k' of 'sc' and its neighbours: the tip of a path near the cut may stand anywhere
@@ -231,13 +266,24 @@ class ReachabilityWalk {
     SurfaceCells& sc = surfaces_[static_cast<std::size_t>(surface)];
     const int q = sc.cells[k];
     const int x = q % grid_.columns, y = q / grid_.columns;
+    mark_cut(q);
     sc.kept[k] = 0;
     for (int ny = std::max(0, y - 1); ny <= std::min(grid_.rows - 1, y + 1); ++ny)
       for (int nx = std::max(0, x - 1); nx <= std::min(grid_.columns - 1, x + 1); ++nx) {
         const std::size_t n = grid_.index(nx, ny);
         if (owner_[n] != surface) continue;
+        if (sc.kept[static_cast<std::size_t>(owner_cell_[n])]) mark_cut(n);
         sc.kept[static_cast<std::size_t>(owner_cell_[n])] = 0;
       }
+  }
+
+  // Material changes at cell 'q' (its stack prints planar now): for this pass and the next.
+  void mark_cut(std::size_t q) {
+    cut_in_pass_[q] = 1;
+    if (!changed_[q]) {
+      changed_[q] = 1;
+      counts_valid_ = false;
+    }
   }
 
   const CellGrid& grid_;
@@ -253,6 +299,14 @@ class ReachabilityWalk {
   std::vector<int> owner_;       // the surface (index) whose stack takes a cell, -1: none
   std::vector<int> owner_cell_;  // and the cell's index within that surface
   std::vector<ShellEvent> events_;
+  const HeadReach reach_;          // of the wider head, which is nowhere higher
+  std::vector<float> ceiling_;     // per layer: the highest material may stand while it prints
+  int passes_ = 0;
+  std::vector<char> cut_in_pass_;  // cells cut in this pass
+  std::vector<char> changed_;      // cells cut in this pass or the one before
+  MarkedCellCounts changed_counts_{CellGrid{}, {}};
+  bool counts_valid_ = false;
+  bool changed_top_ = false;       // the shell being checked lost top-shell cells
 };
 
 SurfaceCells surface_cells(const TriangleMesh& mesh, const CellGrid& grid, NonplanarSurface& s,

@@ -33,20 +33,29 @@ std::unique_ptr<HeadUnderside> make_head_underside(const PrintConfig& config, co
                                                    const BoundingBox3& part) {
   const double cell = config.collision_voxel_mm;
   const Vec3 size = part.size();
+  // Material never stands higher above the tip than the part is tall: head parts above that
+  // are left out, and the offsets they alone would need.
+  const double max_height = size.z() + cell;
+  const bool cone = config.collision_model != CollisionModel::Urdf;
+  const bool links = config.collision_model != CollisionModel::Cone && printer;
+  const Vec3 tip = 0.5 * (part.min + part.max);
+  const double cone_slope = std::tan(config.printhead_cone_angle_deg * M_PI / 180.0);
+  double reach = 0.0;
+  if (cone) reach = std::min(config.printhead_cone_height_mm, max_height) / cone_slope;
+  // A voxel lower: the FCL review of the toolpaths rounds the printed beads up to its voxels,
+  // and should agree.
+  if (links) reach = std::max(reach, printer_links_reach_mm(*printer, tip, config.collision_voxel_mm, max_height));
   // No offset longer than the part's diagonal can join two points of it.
-  const int radius = static_cast<int>(std::ceil(std::hypot(size.x(), size.y()) / cell)) + 2;
+  const double diagonal = std::hypot(size.x(), size.y());
+  const int radius = static_cast<int>(std::ceil(std::min(reach, diagonal) / cell)) + 2;
   auto head = std::make_unique<HeadUnderside>(cell, radius);
   double tip_radius = 2.0 * config.nozzle_diameter_mm;
   const double tip_height = config.collision_tip_clearance_mm;
-  if (config.collision_model != CollisionModel::Urdf) {
-    add_cone(*head, config.printhead_cone_angle_deg, config.printhead_cone_height_mm);
-    tip_radius = std::max(tip_radius, tip_height / std::tan(config.printhead_cone_angle_deg * M_PI / 180.0));
+  if (cone) {
+    add_cone(*head, config.printhead_cone_angle_deg, std::min(config.printhead_cone_height_mm, max_height));
+    tip_radius = std::max(tip_radius, tip_height / cone_slope);
   }
-  if (config.collision_model != CollisionModel::Cone && printer) {
-    // A voxel lower: the FCL review of the toolpaths rounds the printed beads up to its voxels,
-    // and should agree.
-    add_printer_links(*head, *printer, 0.5 * (part.min + part.max), config.collision_voxel_mm);
-  }
+  if (links) add_printer_links(*head, *printer, tip, config.collision_voxel_mm, max_height);
   head->set_tip_zone(tip_radius, tip_height);
   return head;
 }

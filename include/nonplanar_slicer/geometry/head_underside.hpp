@@ -24,6 +24,8 @@ class HeadUnderside {
     if (dx < -radius_ || dx > radius_ || dy < -radius_ || dy > radius_) return kNone;
     return lowest_[index(dx, dy)];
   }
+  // lowest(dx, dy) for dx = -radius_cells()..radius_cells(), at [dx + radius_cells()].
+  const float* lowest_row(int dy) const { return &lowest_[index(-radius_, dy)]; }
   // Which part of the head is lowest there (an index into part_names()).
   int part(int dx, int dy) const { return part_[index(dx, dy)]; }
   const std::vector<std::string>& part_names() const { return part_names_; }

@@ -28,6 +28,19 @@ struct CellRun {
 // holes), row by row.
 std::vector<CellRun> rasterize(const CellGrid& grid, const ExPolygons& areas);
 
+// How many cells of a grid are marked within a square around any cell, in constant time (a
+// summed-area table), so a walk can ask whether anything changed near a point.
+class MarkedCellCounts {
+ public:
+  MarkedCellCounts(const CellGrid& grid, const std::vector<char>& marked);
+  // The marked cells within 'r' cells (Chebyshev distance) of cell (x, y).
+  long around(int x, int y, int r) const;
+
+ private:
+  int columns_, rows_;
+  std::vector<long> sums_;  // (columns + 1) x (rows + 1): marked cells below and left of each corner
+};
+
 // The cells 'marked' as polygons: each run of marked cells of a row as its rectangle, united.
 ExPolygons cells_to_polygons(const CellGrid& grid, const std::vector<char>& marked);
 

@@ -13,7 +13,7 @@ namespace nps {
 // whole blocks of material far below the head are passed over at once.
 class HeadBlocks {
  public:
-  static constexpr int kBlock = 8;
+  static constexpr int kBlock = 4;
   explicit HeadBlocks(const HeadUnderside& head);
 
   struct Block {
@@ -31,6 +31,18 @@ class HeadBlocks {
   float lowest_ = HeadUnderside::kNone;
 };
 
+// How far from the tip the head comes down low: material standing at most 'rise_mm' over the
+// tip can meet the head only within cells_within(rise_mm) cells of it (Chebyshev distance).
+class HeadReach {
+ public:
+  explicit HeadReach(const HeadUnderside& head);
+  // -1 when the head is nowhere lower than 'rise_mm' above the tip.
+  int cells_within(float rise_mm) const;
+
+ private:
+  std::vector<float> lowest_beyond_;  // per Chebyshev distance c: the head's lowest at c or farther
+};
+
 // Material as the highest top per cell of 'grid' (-infinity: none), with its block maxima.
 class MaterialHeights {
  public:
@@ -38,8 +50,15 @@ class MaterialHeights {
   const CellGrid& grid() const { return grid_; }
   std::vector<float>& heights() { return heights_; }
   const std::vector<float>& heights() const { return heights_; }
-  // Recomputes the block maxima after heights() changed.
-  void refresh_blocks();
+  // Recomputes the block maxima after heights() changed at 'cells' (and nowhere else).
+  void refresh_blocks_over(const std::vector<int>& cells);
+  // Raises cell 'q' to 'top' (if lower), block maxima included.
+  void raise(std::size_t q, float top);
+  // After heights() of cells x0..x1 of row y were raised to at most 'top': the block maxima
+  // (which may then stand higher than the cells under them; they only ever prune).
+  void note_raised(int y, int x0, int x1, float top);
+  // No material anywhere.
+  void clear();
   // The highest top over the blocks (bx..bx + 1, by..by + 1) (-infinity off the grid).
   float max_of_2x2(int bx, int by) const;
   float highest() const { return highest_; }
