@@ -39,10 +39,12 @@ void add_printer_links(HeadUnderside& head, const PrinterModel& printer, const V
   for_each_low_shape(printer, tip_mm, clearance_mm, max_height_mm,
                      [&](const PrinterLink& link, const fcl::CollisionObjectd& object) {
                        CellPatch patch = lowest_over_cells(object, min_xy, cell, head.side(), head.side());
-                       if (placed_box(object).min_.z() > clearance_mm)
+                       if (placed_box(object).min_.z() > clearance_mm) {
                          for (double& z : patch.lowest) z -= clearance_mm;
+                         for (double& z : patch.at_centre) z -= clearance_mm;
+                       }
                        head.add_part("link '" + link.name + "'", patch.c0, patch.r0, patch.columns, patch.rows,
-                                     patch.lowest);
+                                     patch.lowest, patch.at_centre);
                      });
 }
 

@@ -79,6 +79,15 @@ class TriangleCover {
     return all_inside ? kCovers : kPartly;
   }
 
+  // True when 'p' lies in the triangle (its border included); never for a triangle seen edge-on.
+  bool contains(const Vec2& p) const {
+    if (flat_) return false;
+    for (int e = 0; e < 3; ++e)
+      if (normal_[e].dot(p) + offset_[e] < 0.0) return false;
+    return true;
+  }
+  double z_at(const Vec2& p) const { return slope_.dot(p) + z0_; }
+
   // The plane's lowest point over a rectangle wholly inside: one of its corners.
   double lowest_at_corners(const Vec2& lo, const Vec2& hi) const {
     const double x = slope_.x() >= 0.0 ? lo.x() : hi.x();
@@ -119,6 +128,7 @@ CellPatch lowest_over_cells(const fcl::CollisionObjectd& object, const Vec2& min
   patch.columns = std::max(0, c1 - patch.c0 + 1);
   patch.rows = std::max(0, r1 - patch.r0 + 1);
   patch.lowest.assign(static_cast<std::size_t>(patch.columns) * patch.rows, mesh ? kInf : box.min_.z());
+  patch.at_centre = patch.lowest;
   if (!mesh) return patch;
   const Eigen::Isometry3d& pose = object.getTransform();
   for (int t = 0; t < mesh->num_tris; ++t) {
@@ -134,12 +144,15 @@ CellPatch lowest_over_cells(const fcl::CollisionObjectd& object, const Vec2& min
       for (int cc = tc0; cc <= tc1; ++cc) {
         const Vec2 cell_lo = min_xy + Vec2(cc, r) * cell_mm;
         const Vec2 cell_hi = cell_lo + Vec2::Constant(cell_mm);
-        double& low = patch.lowest[static_cast<std::size_t>(r - patch.r0) * patch.columns + (cc - patch.c0)];
+        const std::size_t i = static_cast<std::size_t>(r - patch.r0) * patch.columns + (cc - patch.c0);
+        double& low = patch.lowest[i];
         switch (cover.of(cell_lo, cell_hi)) {
           case TriangleCover::kMisses: break;
           case TriangleCover::kCovers: low = std::min(low, cover.lowest_at_corners(cell_lo, cell_hi)); break;
           case TriangleCover::kPartly: low = std::min(low, lowest_over_rect(a, b, c, cell_lo, cell_hi)); break;
         }
+        const Vec2 centre = cell_lo + Vec2::Constant(0.5 * cell_mm);
+        if (cover.contains(centre)) patch.at_centre[i] = std::min(patch.at_centre[i], cover.z_at(centre));
       }
     }
   }

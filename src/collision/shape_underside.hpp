@@ -19,12 +19,14 @@ fcl::AABBd placed_box(const fcl::CollisionObjectd& object);
 struct CellPatch {
   int c0 = 0, r0 = 0, columns = 0, rows = 0;
   std::vector<double> lowest;
+  // The lowest Z on the vertical line through each cell's centre (never below 'lowest').
+  std::vector<double> at_centre;
 };
 
 // Over the cells of the grid of 'columns' x 'rows' cells of 'cell_mm' from 'min_xy' that the
 // placed box of 'object' covers: the lowest Z of 'object' over each cell (+infinity where it is
 // not): meshes triangle by triangle, other shapes as their placed box's bottom (lower than the
-// shape: the safe side).
+// shape: the safe side); and the same on each cell's centre line.
 CellPatch lowest_over_cells(const fcl::CollisionObjectd& object, const Vec2& min_xy, double cell_mm, int columns,
                             int rows);
 

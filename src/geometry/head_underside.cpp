@@ -10,10 +10,13 @@ HeadUnderside::HeadUnderside(double cell_mm, int radius_cells)
     : cell_mm_(cell_mm),
       radius_(std::max(0, radius_cells)),
       lowest_(static_cast<std::size_t>(2 * radius_ + 1) * static_cast<std::size_t>(2 * radius_ + 1), kNone),
-      part_(lowest_.size(), 0) {}
+      part_(lowest_.size(), 0),
+      centre_(lowest_.size(), kNone),
+      centre_part_(lowest_.size(), 0) {}
 
 void HeadUnderside::add_part(const std::string& name, int x0, int y0, int columns, int rows,
-                             const std::vector<double>& lowest_mm) {
+                             const std::vector<double>& lowest_mm, const std::vector<double>& at_centre_mm) {
+  const std::vector<double>& centre_mm = at_centre_mm.empty() ? lowest_mm : at_centre_mm;
   auto found = std::find(part_names_.begin(), part_names_.end(), name);
   if (found == part_names_.end()) found = part_names_.insert(part_names_.end(), name);
   const auto id = static_cast<std::uint8_t>(found - part_names_.begin());
@@ -30,6 +33,11 @@ void HeadUnderside::add_part(const std::string& name, int x0, int y0, int column
         lowest_[i] = z;
         part_[i] = id;
       }
+      const float zc = static_cast<float>(centre_mm[static_cast<std::size_t>(r) * columns + c]);
+      if (zc < centre_[i]) {
+        centre_[i] = zc;
+        centre_part_[i] = id;
+      }
     }
   }
 }
@@ -42,9 +50,16 @@ void HeadUnderside::set_tip_zone(double radius_mm, double height_mm) {
     for (int dx = -r; dx <= r; ++dx) {
       if (std::max(std::abs(dx), std::abs(dy)) > radius_) continue;
       if (std::hypot(dx, dy) * cell_mm_ > radius_mm) continue;
-      float& z = lowest_[index(dx, dy)];
-      if (z != kNone) z = std::max(z, static_cast<float>(height_mm));
+      for (float* z : {&lowest_[index(dx, dy)], &centre_[index(dx, dy)]})
+        if (*z != kNone) *z = std::max(*z, static_cast<float>(height_mm));
     }
+}
+
+HeadUnderside HeadUnderside::at_centres() const {
+  HeadUnderside centred = *this;
+  centred.lowest_ = centre_;
+  centred.part_ = centre_part_;
+  return centred;
 }
 
 HeadUnderside HeadUnderside::widened_by_one_cell() const {
@@ -86,8 +101,9 @@ void add_cone(HeadUnderside& head, double angle_deg, double height_mm) {
   const double cell = head.cell_mm(), half_cell = 0.5 * cell;
   // Beyond the radius where the cone reaches its height there is no cone.
   const int r = std::min(head.radius_cells(), static_cast<int>(std::ceil(height_mm / slope / cell)) + 1);
-  std::vector<double> lowest;
+  std::vector<double> lowest, at_centre;
   lowest.reserve(static_cast<std::size_t>(2 * r + 1) * (2 * r + 1));
+  at_centre.reserve(lowest.capacity());
   for (int dy = -r; dy <= r; ++dy)
     for (int dx = -r; dx <= r; ++dx) {
       // The cone's lowest point over the cell: at the cell's point nearest the tip.
@@ -95,9 +111,11 @@ void add_cone(HeadUnderside& head, double angle_deg, double height_mm) {
       const double ny = std::max(0.0, std::abs(dy) * cell - half_cell);
       const double z = std::hypot(nx, ny) * slope;
       lowest.push_back(z <= height_mm ? z : static_cast<double>(HeadUnderside::kNone));
+      const double zc = std::hypot(dx, dy) * cell * slope;
+      at_centre.push_back(zc <= height_mm ? zc : static_cast<double>(HeadUnderside::kNone));
     }
   const int first = head.radius_cells() - r;
-  head.add_part("cone", first, first, 2 * r + 1, 2 * r + 1, lowest);
+  head.add_part("cone", first, first, 2 * r + 1, 2 * r + 1, lowest, at_centre);
 }
 
 }  // namespace nps

@@ -73,16 +73,6 @@ void MaterialHeights::refresh_blocks_over(const std::vector<int>& cells) {
   for (float m : block_max_) highest_ = std::max(highest_, m);
 }
 
-void MaterialHeights::raise(std::size_t q, float top) {
-  if (top <= heights_[q]) return;
-  heights_[q] = top;
-  const int x = static_cast<int>(q % static_cast<std::size_t>(grid_.columns));
-  const int y = static_cast<int>(q / static_cast<std::size_t>(grid_.columns));
-  float& m = block_max_[static_cast<std::size_t>(y / HeadBlocks::kBlock) * block_columns_ + x / HeadBlocks::kBlock];
-  m = std::max(m, top);
-  highest_ = std::max(highest_, top);
-}
-
 void MaterialHeights::note_raised(int y, int x0, int x1, float top) {
   float* row = &block_max_[static_cast<std::size_t>(y / HeadBlocks::kBlock) * block_columns_];
   for (int b = x0 / HeadBlocks::kBlock; b <= x1 / HeadBlocks::kBlock; ++b) row[b] = std::max(row[b], top);

@@ -21,30 +21,41 @@ RoomPlan make_room(const TriangleMesh& mesh, const std::vector<Layer>& layers,
   plan.covered.resize(layers.size());
   if (shells <= 0 || layers.empty()) return plan;
   const double thickness = shells * shell_height_mm;
-  for (const NonplanarSurface& s : surfaces) {
+  // Per kept surface, the layers whose slice plane lies within one stack thickness under its
+  // range; the mesh is cut once at all of their planes raised by the stack.
+  std::vector<std::vector<std::size_t>> affected(surfaces.size());
+  std::vector<double> planes;
+  for (std::size_t n = 0; n < surfaces.size(); ++n) {
+    const NonplanarSurface& s = surfaces[n];
     if (s.verdict == SurfaceVerdict::Rejected || s.projection.empty()) continue;
-    // Layers whose slice plane lies within one stack thickness under the surface's range.
-    std::vector<std::size_t> affected;
-    std::vector<double> planes;
     for (std::size_t i = 0; i < layers.size(); ++i) {
       const double z = layers[i].slice_z_mm;
       if (z > s.z_max_mm || z + thickness < s.z_min_mm) continue;
-      affected.push_back(i);
+      affected[n].push_back(i);
       planes.push_back(z + thickness);
     }
-    const std::vector<ExPolygons> raised = slice_mesh(mesh, planes);
+  }
+  // slice_mesh takes its planes in rising order.
+  std::sort(planes.begin(), planes.end());
+  planes.erase(std::unique(planes.begin(), planes.end()), planes.end());
+  const std::vector<ExPolygons> raised_all = slice_mesh(mesh, planes);
+  for (std::size_t n = 0; n < surfaces.size(); ++n) {
+    const NonplanarSurface& s = surfaces[n];
+    if (s.verdict == SurfaceVerdict::Rejected || s.projection.empty()) continue;
     ExPolygons beside;  // planar material around the stack, at the stack's heights
-    for (std::size_t k = 0; k < affected.size(); ++k) {
-      const std::size_t i = affected[k];
+    for (const std::size_t i : affected[n]) {
+      const double plane = layers[i].slice_z_mm + thickness;
+      const ExPolygons& raised =
+          raised_all[static_cast<std::size_t>(std::lower_bound(planes.begin(), planes.end(), plane) - planes.begin())];
       // Simplified like the layer slices: dense contours would slow every later stage.
-      const ExPolygons taken = diff_ex(s.projection, simplify_ex(raised[k], scaled(resolution_mm)));
+      const ExPolygons taken = diff_ex(s.projection, simplify_ex(raised, scaled(resolution_mm)));
       slices[i] = diff_ex(slices[i], taken);
       plan.covered[i] = union_ex(plan.covered[i], s.projection);
       beside = union_ex(beside, diff_ex(slices[i], s.projection));
     }
     // The layer just under the affected ones may see the cut layer above it as a top.
-    if (!affected.empty() && affected.front() > 0) {
-      const std::size_t below = affected.front() - 1;
+    if (!affected[n].empty() && affected[n].front() > 0) {
+      const std::size_t below = affected[n].front() - 1;
       plan.covered[below] = union_ex(plan.covered[below], s.projection);
     }
 

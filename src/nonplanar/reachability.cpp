@@ -103,6 +103,25 @@ class ReachabilityWalk {
         events_.push_back({std::max(0, sc.home - shell), static_cast<int>(s), shell});
     }
     mark_buried(layers, options.shell_height_mm);
+    // Each layer's cells split once into runs no surface owns (a plain max, every pass) and the
+    // owned cells, whose stack decides.
+    for (const std::vector<CellRun>& raster : rasters_) {
+      std::vector<CellRun> free;
+      std::vector<int> owned;
+      for (const CellRun& run : raster) {
+        int start = run.x0;
+        for (int x = run.x0; x <= run.x1; ++x) {
+          const std::size_t q = grid_.index(x, run.y);
+          if (owner_[q] < 0) continue;
+          if (x > start) free.push_back({run.y, start, x - 1});
+          owned.push_back(static_cast<int>(q));
+          start = x + 1;
+        }
+        if (start <= run.x1) free.push_back({run.y, start, run.x1});
+      }
+      free_runs_.push_back(std::move(free));
+      owned_cells_.push_back(std::move(owned));
+    }
     // The highest material can stand while layer j prints: its top, or a shell printed by then.
     ceiling_.resize(layers.size());
     for (std::size_t j = 0; j < layers.size(); ++j) {
@@ -163,20 +182,23 @@ class ReachabilityWalk {
   void add_planar_layer(std::size_t j, double thickness) {
     const Layer& layer = layers_[j];
     const auto top = static_cast<float>(layer.top_z_mm);
-    for (const CellRun& run : rasters_[j]) {
-      for (int x = run.x0; x <= run.x1; ++x) {
-        const std::size_t q = grid_.index(x, run.y);
-        const int o = owner_[q];
-        if (o >= 0) {
-          const SurfaceCells& sc = surfaces_[static_cast<std::size_t>(o)];
-          const auto k = static_cast<std::size_t>(owner_cell_[q]);
-          const double surface_z = sc.height[k];
-          if (sc.kept[k] && layer.slice_z_mm + thickness >= surface_z && layer.slice_z_mm <= surface_z + 1e-9) continue;
-        }
-        all_.heights()[q] = std::max(all_.heights()[q], top);
-        planar_.heights()[q] = std::max(planar_.heights()[q], top);
+    for (const CellRun& run : free_runs_[j]) {
+      float* all = &all_.heights()[grid_.index(run.x0, run.y)];
+      float* planar = &planar_.heights()[grid_.index(run.x0, run.y)];
+      for (int i = 0; i <= run.x1 - run.x0; ++i) {
+        all[i] = std::max(all[i], top);
+        planar[i] = std::max(planar[i], top);
       }
       all_.note_raised(run.y, run.x0, run.x1, top);
+    }
+    for (int cell : owned_cells_[j]) {
+      const auto q = static_cast<std::size_t>(cell);
+      const SurfaceCells& sc = surfaces_[static_cast<std::size_t>(owner_[q])];
+      const auto k = static_cast<std::size_t>(owner_cell_[q]);
+      const double surface_z = sc.height[k];
+      if (sc.kept[k] && layer.slice_z_mm + thickness >= surface_z && layer.slice_z_mm <= surface_z + 1e-9) continue;
+      all_.raise(q, top);
+      planar_.heights()[q] = std::max(planar_.heights()[q], top);
     }
   }
 
@@ -289,10 +311,12 @@ class ReachabilityWalk {
   const CellGrid& grid_;
   const std::vector<Layer>& layers_;
   std::vector<SurfaceCells>& surfaces_;
-  const HeadBlocks& head_;       // for the surface against itself
+  const HeadBlocks& head_;       // for the surface against itself, sampled at cell centres
   const HeadBlocks& wide_head_;  // for the surface against other material, known to a cell
   const ReachabilityOptions& options_;
   std::vector<std::vector<CellRun>> rasters_;
+  std::vector<std::vector<CellRun>> free_runs_;  // per layer: its runs of cells no surface owns
+  std::vector<std::vector<int>> owned_cells_;    // per layer: its cells some surface owns
   MaterialHeights all_;     // everything printed so far
   MaterialHeights planar_;  // the planar layers alone
   MaterialHeights test_;    // what one shell is tested against
@@ -381,7 +405,9 @@ ReachabilityResult check_reachability(const TriangleMesh& mesh, const std::vecto
     cells.push_back(surface_cells(mesh, grid, s, layers, options.shells));
   }
   if (cells.empty()) return result;
-  const HeadBlocks blocks(head);
+  // The surface against itself: head and surface both at cell centres.
+  const HeadUnderside centred = head.at_centres();
+  const HeadBlocks blocks(centred);
   const HeadUnderside wide = head.widened_by_one_cell();
   const HeadBlocks wide_blocks(wide);
   ReachabilityWalk walk(grid, layers, slices, cells, blocks, wide_blocks, options);

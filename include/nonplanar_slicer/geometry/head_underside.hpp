@@ -36,7 +36,14 @@ class HeadUnderside {
   // Adds (to) a part named 'name' of the head: 'lowest_mm' holds, for the 'columns' x 'rows'
   // offset cells from index (x0, y0) of the side() x side() grid (row-major), the part's lowest
   // point above the tip over each cell (kNone: not there).
-  void add_part(const std::string& name, int x0, int y0, int columns, int rows, const std::vector<double>& lowest_mm);
+  // 'at_centre_mm' (same layout, or empty: 'lowest_mm') holds the part's lowest point on the
+  // vertical line through each cell's centre.
+  void add_part(const std::string& name, int x0, int y0, int columns, int rows, const std::vector<double>& lowest_mm,
+                const std::vector<double>& at_centre_mm = {});
+
+  // The underside sampled at the offsets' centres instead of over their cells: for a smooth
+  // surface against itself, both known at cell centres (the tip zone stays as set).
+  HeadUnderside at_centres() const;
 
   // The tip prints on what lies just under it: within 'radius_mm' of the tip, material no
   // higher than 'height_mm' above it does not count (the underside there is at least that).
@@ -60,6 +67,8 @@ class HeadUnderside {
   int radius_;
   std::vector<float> lowest_;
   std::vector<std::uint8_t> part_;
+  std::vector<float> centre_;  // the lowest point on each offset's centre line
+  std::vector<std::uint8_t> centre_part_;
   std::vector<std::string> part_names_;
   double tip_radius_mm_ = 0.0, tip_height_mm_ = 0.0;
 };

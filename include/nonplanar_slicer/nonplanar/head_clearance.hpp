@@ -53,7 +53,14 @@ class MaterialHeights {
   // Recomputes the block maxima after heights() changed at 'cells' (and nowhere else).
   void refresh_blocks_over(const std::vector<int>& cells);
   // Raises cell 'q' to 'top' (if lower), block maxima included.
-  void raise(std::size_t q, float top);
+  void raise(std::size_t q, float top) {
+    if (top <= heights_[q]) return;
+    heights_[q] = top;
+    const auto columns = static_cast<std::size_t>(grid_.columns);
+    float& m = block_max_[(q / columns) / HeadBlocks::kBlock * block_columns_ + (q % columns) / HeadBlocks::kBlock];
+    if (top > m) m = top;
+    if (top > highest_) highest_ = top;
+  }
   // After heights() of cells x0..x1 of row y were raised to at most 'top': the block maxima
   // (which may then stand higher than the cells under them; they only ever prune).
   void note_raised(int y, int x0, int x1, float top);
