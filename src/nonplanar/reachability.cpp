@@ -35,7 +35,7 @@ struct SurfaceCells {
   std::vector<std::vector<char>> lower_blocked;  // per shell >= 1: that shell cannot print there
   float tip_allowance = 0.0f;  // the surface may fall this much within a cell from its centre
   int home = 0;
-  std::map<std::string, double> cut_by_part;  // mm2 cut, by the part of the head that hit
+  std::map<std::string, double> cut_by_part;  // mm2 cut (with the neighbours), by the part of the head that hit
   int first_cut_layer = -1;
 };
 
@@ -139,7 +139,6 @@ class ReachabilityWalk {
   // Where the part goes on right above a surface (a post standing on it, another shell of the
   // mesh over it), the surface is inside the part, not its top: it prints planar.
   void mark_buried(const std::vector<Layer>& layers, double layer_height_mm) {
-    const double cell_area = grid_.cell_mm * grid_.cell_mm;
     for (std::size_t j = 0; j < layers.size(); ++j) {
       const double slice_z = layers[j].slice_z_mm;
       for (const CellRun& run : rasters_[j]) {
@@ -150,8 +149,7 @@ class ReachabilityWalk {
           const auto k = static_cast<std::size_t>(owner_cell_[q]);
           const double above = slice_z - sc.height[k];
           if (!sc.tested[k] || !sc.kept[k] || above <= 1e-6 || above > 1.5 * layer_height_mm) continue;
-          sc.cut_by_part["the part itself, standing on it"] += cell_area;
-          cut_with_neighbours(owner_[q], k);
+          cut_with_neighbours(owner_[q], k, "the part itself, standing on it");
         }
       }
     }
@@ -266,7 +264,6 @@ class ReachabilityWalk {
       const float slope = static_cast<float>(std::tan(sc.surface->max_slope_deg * M_PI / 180.0));
       find_head_hits(test_, head_, points, tips, hits, rise, slope, sc.tip_allowance);
     }
-    const double cell_area = grid_.cell_mm * grid_.cell_mm;
     for (std::size_t i = 0; i < points.size(); ++i) {
       if (hits[i] < 0) continue;
       const auto k = static_cast<std::size_t>(local[i]);
@@ -275,27 +272,32 @@ class ReachabilityWalk {
         continue;
       }
       changed_top_ = true;
-      sc.cut_by_part[head_.head().part_names()[static_cast<std::size_t>(hits[i])]] += cell_area;
       if (sc.first_cut_layer < 0 || e.layer < sc.first_cut_layer) sc.first_cut_layer = e.layer;
-      cut_with_neighbours(e.surface, k);
+      cut_with_neighbours(e.surface, k, head_.head().part_names()[static_cast<std::size_t>(hits[i])]);
     }
   }
 
   // Cuts cell 'k' of 'sc' and its neighbours: the tip of a path near the cut may stand anywhere
   // in a kept cell next to it, and the projection's border beyond the tested cells' centres
-  // (never tested itself) must not be left as a sliver that still prints nonplanar.
-  void cut_with_neighbours(int surface, std::size_t k) {
+  // (never tested itself) must not be left as a sliver that still prints nonplanar. The area
+  // it takes out of the projection (its cells whose centre lies in it) goes to 'why'.
+  void cut_with_neighbours(int surface, std::size_t k, const std::string& why) {
     SurfaceCells& sc = surfaces_[static_cast<std::size_t>(surface)];
     const int q = sc.cells[k];
     const int x = q % grid_.columns, y = q / grid_.columns;
-    mark_cut(q);
-    sc.kept[k] = 0;
+    double& area = sc.cut_by_part[why];
+    const double cell_area = grid_.cell_mm * grid_.cell_mm;
+    const auto cut = [&](std::size_t cell, std::size_t index) {
+      if (!sc.kept[index]) return;
+      sc.kept[index] = 0;
+      mark_cut(cell);
+      if (sc.tested[index]) area += cell_area;
+    };
+    cut(static_cast<std::size_t>(q), k);
     for (int ny = std::max(0, y - 1); ny <= std::min(grid_.rows - 1, y + 1); ++ny)
       for (int nx = std::max(0, x - 1); nx <= std::min(grid_.columns - 1, x + 1); ++nx) {
         const std::size_t n = grid_.index(nx, ny);
-        if (owner_[n] != surface) continue;
-        if (sc.kept[static_cast<std::size_t>(owner_cell_[n])]) mark_cut(n);
-        sc.kept[static_cast<std::size_t>(owner_cell_[n])] = 0;
+        if (owner_[n] == surface) cut(n, static_cast<std::size_t>(owner_cell_[n]));
       }
   }
 
