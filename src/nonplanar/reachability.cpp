@@ -90,7 +90,7 @@ class ReachabilityWalk {
         reach_(wide_head.head()),
         cut_in_pass_(grid.size(), 0),
         changed_(grid.size(), 0) {
-    for (const ExPolygons& slice : slices) rasters_.push_back(rasterize(grid, slice));
+    double highest_surface = -HeadUnderside::kNone;
     for (std::size_t s = 0; s < surfaces.size(); ++s) {
       const SurfaceCells& sc = surfaces[s];
       for (std::size_t k = 0; k < sc.cells.size(); ++k) {
@@ -101,27 +101,32 @@ class ReachabilityWalk {
       }
       for (int shell = 0; shell < options.shells; ++shell)
         events_.push_back({std::max(0, sc.home - shell), static_cast<int>(s), shell});
+      highest_surface = std::max(highest_surface, sc.surface->z_max_mm);
+    }
+    // Per row, the owned cells' columns, in order.
+    std::vector<std::vector<int>> owned_columns(static_cast<std::size_t>(grid.rows));
+    for (int y = 0; y < grid.rows; ++y)
+      for (int x = 0; x < grid.columns; ++x)
+        if (owner_[grid.index(x, y)] >= 0) owned_columns[static_cast<std::size_t>(y)].push_back(x);
+    // Each layer's cells split once into runs no surface owns (a plain max, every pass) and the
+    // owned cells, whose stack decides; layers above every shell and every buried test are
+    // never walked.
+    const double last_z = highest_surface + 1.5 * options.shell_height_mm;
+    free_runs_.resize(layers.size());
+    owned_cells_.resize(layers.size());
+    for (std::size_t j = 0; j < layers.size() && layers[j].slice_z_mm <= last_z + 1e-9; ++j) {
+      for (const CellRun& run : rasterize(grid, slices[j])) {
+        const std::vector<int>& owned = owned_columns[static_cast<std::size_t>(run.y)];
+        int start = run.x0;
+        for (auto it = std::lower_bound(owned.begin(), owned.end(), run.x0); it != owned.end() && *it <= run.x1; ++it) {
+          if (*it > start) free_runs_[j].push_back({run.y, start, *it - 1});
+          owned_cells_[j].push_back(static_cast<int>(grid.index(*it, run.y)));
+          start = *it + 1;
+        }
+        if (start <= run.x1) free_runs_[j].push_back({run.y, start, run.x1});
+      }
     }
     mark_buried(layers, options.shell_height_mm);
-    // Each layer's cells split once into runs no surface owns (a plain max, every pass) and the
-    // owned cells, whose stack decides.
-    for (const std::vector<CellRun>& raster : rasters_) {
-      std::vector<CellRun> free;
-      std::vector<int> owned;
-      for (const CellRun& run : raster) {
-        int start = run.x0;
-        for (int x = run.x0; x <= run.x1; ++x) {
-          const std::size_t q = grid_.index(x, run.y);
-          if (owner_[q] < 0) continue;
-          if (x > start) free.push_back({run.y, start, x - 1});
-          owned.push_back(static_cast<int>(q));
-          start = x + 1;
-        }
-        if (start <= run.x1) free.push_back({run.y, start, run.x1});
-      }
-      free_runs_.push_back(std::move(free));
-      owned_cells_.push_back(std::move(owned));
-    }
     // The highest material can stand while layer j prints: its top, or a shell printed by then.
     ceiling_.resize(layers.size());
     for (std::size_t j = 0; j < layers.size(); ++j) {
@@ -141,16 +146,13 @@ class ReachabilityWalk {
   void mark_buried(const std::vector<Layer>& layers, double layer_height_mm) {
     for (std::size_t j = 0; j < layers.size(); ++j) {
       const double slice_z = layers[j].slice_z_mm;
-      for (const CellRun& run : rasters_[j]) {
-        for (int x = run.x0; x <= run.x1; ++x) {
-          const std::size_t q = grid_.index(x, run.y);
-          if (owner_[q] < 0) continue;
-          SurfaceCells& sc = surfaces_[static_cast<std::size_t>(owner_[q])];
-          const auto k = static_cast<std::size_t>(owner_cell_[q]);
-          const double above = slice_z - sc.height[k];
-          if (!sc.tested[k] || !sc.kept[k] || above <= 1e-6 || above > 1.5 * layer_height_mm) continue;
-          cut_with_neighbours(owner_[q], k, "the part itself, standing on it");
-        }
+      for (const int cell : owned_cells_[j]) {
+        const auto q = static_cast<std::size_t>(cell);
+        SurfaceCells& sc = surfaces_[static_cast<std::size_t>(owner_[q])];
+        const auto k = static_cast<std::size_t>(owner_cell_[q]);
+        const double above = slice_z - sc.height[k];
+        if (!sc.tested[k] || !sc.kept[k] || above <= 1e-6 || above > 1.5 * layer_height_mm) continue;
+        cut_with_neighbours(owner_[q], k, "the part itself, standing on it");
       }
     }
   }
@@ -316,7 +318,6 @@ class ReachabilityWalk {
   const HeadBlocks& head_;       // for the surface against itself, sampled at cell centres
   const HeadBlocks& wide_head_;  // for the surface against other material, known to a cell
   const ReachabilityOptions& options_;
-  std::vector<std::vector<CellRun>> rasters_;
   std::vector<std::vector<CellRun>> free_runs_;  // per layer: its runs of cells no surface owns
   std::vector<std::vector<int>> owned_cells_;    // per layer: its cells some surface owns
   MaterialHeights all_;     // everything printed so far
