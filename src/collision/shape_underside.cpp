@@ -41,6 +41,29 @@ double lowest_over_rect(const Vec3& a, const Vec3& b, const Vec3& c, const Vec2&
   return lowest;
 }
 
+// The x extent of the triangle's XY projection between the lines y = 'lo' and y = 'hi' (its
+// corners there and where its edges cross them). False when it does not reach the band.
+bool x_range_in_band(const Vec3& a, const Vec3& b, const Vec3& c, double lo, double hi, double& x_lo, double& x_hi) {
+  x_lo = kInf;
+  x_hi = -kInf;
+  const Vec3* corners[3] = {&a, &b, &c};
+  for (int i = 0; i < 3; ++i) {
+    const Vec3& p = *corners[i];
+    const Vec3& q = *corners[(i + 1) % 3];
+    if (p.y() >= lo && p.y() <= hi) {
+      x_lo = std::min(x_lo, p.x());
+      x_hi = std::max(x_hi, p.x());
+    }
+    for (double line : {lo, hi}) {
+      if ((p.y() - line) * (q.y() - line) >= 0.0 || p.y() == q.y()) continue;
+      const double x = p.x() + (q.x() - p.x()) * (line - p.y()) / (q.y() - p.y());
+      x_lo = std::min(x_lo, x);
+      x_hi = std::max(x_hi, x);
+    }
+  }
+  return x_lo <= x_hi;
+}
+
 // How a triangle's XY projection lies over a rectangle, from its edges' sides at the corners:
 // most cells under a large triangle are wholly inside or outside it and need no clipping.
 class TriangleCover {
@@ -141,7 +164,15 @@ CellPatch lowest_over_cells(const fcl::CollisionObjectd& object, const Vec2& min
     cell_range(lo.y(), hi.y(), min_xy.y(), rows, tr0, tr1);
     const TriangleCover cover(a, b, c);
     for (int r = tr0; r <= tr1; ++r) {
-      for (int cc = tc0; cc <= tc1; ++cc) {
+      // Only the columns the triangle reaches within this row's band.
+      const double band_lo = min_xy.y() + r * cell_mm, band_hi = band_lo + cell_mm;
+      double x_lo, x_hi;
+      if (!x_range_in_band(a, b, c, band_lo, band_hi, x_lo, x_hi)) continue;
+      int rc0, rc1;
+      cell_range(x_lo, x_hi, min_xy.x(), columns, rc0, rc1);
+      rc0 = std::max(rc0, tc0);
+      rc1 = std::min(rc1, tc1);
+      for (int cc = rc0; cc <= rc1; ++cc) {
         const Vec2 cell_lo = min_xy + Vec2(cc, r) * cell_mm;
         const Vec2 cell_hi = cell_lo + Vec2::Constant(cell_mm);
         const std::size_t i = static_cast<std::size_t>(r - patch.r0) * patch.columns + (cc - patch.c0);

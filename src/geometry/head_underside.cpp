@@ -69,20 +69,42 @@ HeadUnderside HeadUnderside::widened_by_one_cell() const {
   std::vector<char> smooth(part_names_.size(), 0);
   for (std::size_t i = 0; i < lowest_.size(); ++i)
     if (lowest_[i] <= tip_height_mm_ + 1e-6) smooth[part_[i]] = 1;
+  // Each offset takes the lowest of itself and of its 8 neighbours that are not smooth; in two
+  // passes of three: along rows ('own' with the offset itself, 'rough' without smooth parts),
+  // then down the columns (the offset's own row, the rough rows above and below).
+  std::vector<float> own(lowest_.size()), rough(lowest_.size(), kNone);
+  std::vector<std::uint8_t> own_part(lowest_.size()), rough_part(lowest_.size(), 0);
   for (int y = 0; y < n; ++y)
     for (int x = 0; x < n; ++x) {
-      float low = lowest_[static_cast<std::size_t>(y) * n + x];
-      std::uint8_t part = part_[static_cast<std::size_t>(y) * n + x];
-      for (int ny = std::max(0, y - 1); ny <= std::min(n - 1, y + 1); ++ny)
-        for (int nx = std::max(0, x - 1); nx <= std::min(n - 1, x + 1); ++nx) {
-          const std::size_t i = static_cast<std::size_t>(ny) * n + nx;
-          if (lowest_[i] < low && !smooth[part_[i]]) {
-            low = lowest_[i];
-            part = part_[i];
-          }
+      const std::size_t i = static_cast<std::size_t>(y) * n + x;
+      own[i] = lowest_[i];
+      own_part[i] = part_[i];
+      for (int nx = std::max(0, x - 1); nx <= std::min(n - 1, x + 1); ++nx) {
+        const std::size_t j = static_cast<std::size_t>(y) * n + nx;
+        if (smooth[part_[j]] || !(lowest_[j] < rough[i])) continue;
+        rough[i] = lowest_[j];
+        rough_part[i] = part_[j];
+        if (nx != x && rough[i] < own[i]) {
+          own[i] = rough[i];
+          own_part[i] = rough_part[i];
         }
-      wide.lowest_[static_cast<std::size_t>(y) * n + x] = low;
-      wide.part_[static_cast<std::size_t>(y) * n + x] = part;
+      }
+    }
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * n + x;
+      float low = own[i];
+      std::uint8_t part = own_part[i];
+      for (int ny : {y - 1, y + 1}) {
+        if (ny < 0 || ny >= n) continue;
+        const std::size_t j = static_cast<std::size_t>(ny) * n + x;
+        if (rough[j] < low) {
+          low = rough[j];
+          part = rough_part[j];
+        }
+      }
+      wide.lowest_[i] = low;
+      wide.part_[i] = part;
     }
   if (tip_height_mm_ > 0.0) wide.set_tip_zone(tip_radius_mm_, tip_height_mm_);
   return wide;
