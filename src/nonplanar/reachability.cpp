@@ -108,9 +108,10 @@ class ReachabilityWalk {
     for (int y = 0; y < grid.rows; ++y)
       for (int x = 0; x < grid.columns; ++x)
         if (owner_[grid.index(x, y)] >= 0) owned_columns[static_cast<std::size_t>(y)].push_back(x);
-    // Each layer's cells split once into runs no surface owns (a plain max, every pass) and the
-    // owned cells, whose stack decides; layers above every shell and every buried test are
-    // never walked.
+    // Each layer's cells split once into runs printed planar in every pass (a plain max) and
+    // the cells where a surface's stack may take the layer's place, which the walk decides;
+    // layers above every shell and every buried test are never walked.
+    const double thickness = options.shells * options.shell_height_mm;
     const double last_z = highest_surface + 1.5 * options.shell_height_mm;
     free_runs_.resize(layers.size());
     owned_cells_.resize(layers.size());
@@ -119,6 +120,10 @@ class ReachabilityWalk {
         const std::vector<int>& owned = owned_columns[static_cast<std::size_t>(run.y)];
         int start = run.x0;
         for (auto it = std::lower_bound(owned.begin(), owned.end(), run.x0); it != owned.end() && *it <= run.x1; ++it) {
+          const std::size_t q = grid.index(*it, run.y);
+          const double above = layers[j].slice_z_mm - cell_height(q);
+          if (above > 1e-6 && above <= 1.5 * options.shell_height_mm) buried_.push_back(static_cast<int>(q));
+          if (!in_stack(q, layers[j].slice_z_mm, thickness)) continue;
           if (*it > start) free_runs_[j].push_back({run.y, start, *it - 1});
           owned_cells_[j].push_back(static_cast<int>(grid.index(*it, run.y)));
           start = *it + 1;
@@ -126,7 +131,7 @@ class ReachabilityWalk {
         if (start <= run.x1) free_runs_[j].push_back({run.y, start, run.x1});
       }
     }
-    mark_buried(layers, options.shell_height_mm);
+    mark_buried();
     // The highest material can stand while layer j prints: its top, or a shell printed by then.
     ceiling_.resize(layers.size());
     for (std::size_t j = 0; j < layers.size(); ++j) {
@@ -143,18 +148,25 @@ class ReachabilityWalk {
 
   // Where the part goes on right above a surface (a post standing on it, another shell of the
   // mesh over it), the surface is inside the part, not its top: it prints planar.
-  void mark_buried(const std::vector<Layer>& layers, double layer_height_mm) {
-    for (std::size_t j = 0; j < layers.size(); ++j) {
-      const double slice_z = layers[j].slice_z_mm;
-      for (const int cell : owned_cells_[j]) {
-        const auto q = static_cast<std::size_t>(cell);
-        SurfaceCells& sc = surfaces_[static_cast<std::size_t>(owner_[q])];
-        const auto k = static_cast<std::size_t>(owner_cell_[q]);
-        const double above = slice_z - sc.height[k];
-        if (!sc.tested[k] || !sc.kept[k] || above <= 1e-6 || above > 1.5 * layer_height_mm) continue;
-        cut_with_neighbours(owner_[q], k, "the part itself, standing on it");
-      }
+  void mark_buried() {
+    for (const int cell : buried_) {
+      const auto q = static_cast<std::size_t>(cell);
+      SurfaceCells& sc = surfaces_[static_cast<std::size_t>(owner_[q])];
+      const auto k = static_cast<std::size_t>(owner_cell_[q]);
+      if (sc.tested[k] && sc.kept[k]) cut_with_neighbours(owner_[q], k, "the part itself, standing on it");
     }
+  }
+
+  // The surface's height over owned cell 'q'.
+  double cell_height(std::size_t q) const {
+    return surfaces_[static_cast<std::size_t>(owner_[q])].height[static_cast<std::size_t>(owner_cell_[q])];
+  }
+
+  // True when a layer sliced at 'slice_z' lies in the stack under owned cell 'q', where the
+  // stack takes its place if the surface is kept there.
+  bool in_stack(std::size_t q, double slice_z, double thickness) const {
+    const double surface_z = cell_height(q);
+    return slice_z + thickness >= surface_z && slice_z <= surface_z + 1e-9;
   }
 
   bool run() {
@@ -169,9 +181,8 @@ class ReachabilityWalk {
     planar_.clear();
     bool changed = false;
     std::size_t next = 0;
-    const double thickness = options_.shells * options_.shell_height_mm;
     for (std::size_t j = 0; j < layers_.size() && next < events_.size(); ++j) {
-      add_planar_layer(j, thickness);
+      add_planar_layer(j);
       while (next < events_.size() && events_[next].layer == static_cast<int>(j)) changed |= check_shell(events_[next++]);
     }
     return changed;
@@ -179,9 +190,8 @@ class ReachabilityWalk {
 
  private:
   // The planar paths of layer 'j': its slice, except where a kept stack has taken its place.
-  void add_planar_layer(std::size_t j, double thickness) {
-    const Layer& layer = layers_[j];
-    const auto top = static_cast<float>(layer.top_z_mm);
+  void add_planar_layer(std::size_t j) {
+    const auto top = static_cast<float>(layers_[j].top_z_mm);
     for (const CellRun& run : free_runs_[j]) {
       float* all = &all_.heights()[grid_.index(run.x0, run.y)];
       float* planar = &planar_.heights()[grid_.index(run.x0, run.y)];
@@ -193,10 +203,8 @@ class ReachabilityWalk {
     }
     for (int cell : owned_cells_[j]) {
       const auto q = static_cast<std::size_t>(cell);
-      const SurfaceCells& sc = surfaces_[static_cast<std::size_t>(owner_[q])];
-      const auto k = static_cast<std::size_t>(owner_cell_[q]);
-      const double surface_z = sc.height[k];
-      if (sc.kept[k] && layer.slice_z_mm + thickness >= surface_z && layer.slice_z_mm <= surface_z + 1e-9) continue;
+      // Only cells in a stack are listed here (the others print planar in every pass).
+      if (surfaces_[static_cast<std::size_t>(owner_[q])].kept[static_cast<std::size_t>(owner_cell_[q])]) continue;
       all_.raise(q, top);
       planar_.heights()[q] = std::max(planar_.heights()[q], top);
     }
@@ -318,8 +326,9 @@ class ReachabilityWalk {
   const HeadBlocks& head_;       // for the surface against itself, sampled at cell centres
   const HeadBlocks& wide_head_;  // for the surface against other material, known to a cell
   const ReachabilityOptions& options_;
-  std::vector<std::vector<CellRun>> free_runs_;  // per layer: its runs of cells no surface owns
-  std::vector<std::vector<int>> owned_cells_;    // per layer: its cells some surface owns
+  std::vector<std::vector<CellRun>> free_runs_;  // per layer: its runs of cells planar in every pass
+  std::vector<std::vector<int>> owned_cells_;    // per layer: its cells in some surface's stack
+  std::vector<int> buried_;  // owned cells with a layer slice just above the surface, in layer order
   MaterialHeights all_;     // everything printed so far
   MaterialHeights planar_;  // the planar layers alone
   MaterialHeights test_;    // what one shell is tested against
