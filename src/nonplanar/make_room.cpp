@@ -42,7 +42,7 @@ RoomPlan make_room(const TriangleMesh& mesh, const std::vector<Layer>& layers,
   for (std::size_t n = 0; n < surfaces.size(); ++n) {
     const NonplanarSurface& s = surfaces[n];
     if (s.verdict == SurfaceVerdict::Rejected || s.projection.empty()) continue;
-    ExPolygons beside;  // planar material around the stack, at the stack's heights
+    ExPolygons beside_pieces;  // planar material around the stack, at the stack's heights
     for (const std::size_t i : affected[n]) {
       const double plane = layers[i].slice_z_mm + thickness;
       const ExPolygons& raised =
@@ -51,8 +51,11 @@ RoomPlan make_room(const TriangleMesh& mesh, const std::vector<Layer>& layers,
       const ExPolygons taken = diff_ex(s.projection, simplify_ex(raised, scaled(resolution_mm)));
       slices[i] = diff_ex(slices[i], taken);
       plan.covered[i] = union_ex(plan.covered[i], s.projection);
-      beside = union_ex(beside, diff_ex(slices[i], s.projection));
+      const ExPolygons piece = diff_ex(slices[i], s.projection);
+      beside_pieces.insert(beside_pieces.end(), piece.begin(), piece.end());
     }
+    // One union of all the pieces: cheaper than growing it layer by layer.
+    const ExPolygons beside = union_ex(beside_pieces);
     // The layer just under the affected ones may see the cut layer above it as a top.
     if (!affected[n].empty() && affected[n].front() > 0) {
       const std::size_t below = affected[n].front() - 1;

@@ -253,14 +253,20 @@ class ReachabilityWalk {
                    const std::vector<int>& local, std::vector<float>& tips) {
     // Everything printed before, but the surface's own stack: its shells are judged below, as
     // one surface against itself (the shell printed now stands highest of them everywhere).
-    test_ = all_;
+    // The stack's cells are lowered in place for the test and put back after (a copy of the
+    // whole grid per shell cost more than the test).
+    std::vector<float>& heights = all_.heights();
+    saved_.clear();
     for (std::size_t k = 0; k < sc.cells.size(); ++k) {
       const auto q = static_cast<std::size_t>(sc.cells[k]);
-      if (sc.kept[k] && owner_[q] == e.surface) test_.heights()[q] = planar_.heights()[q];
+      saved_.push_back(heights[q]);
+      if (sc.kept[k] && owner_[q] == e.surface) heights[q] = planar_.heights()[q];
     }
-    test_.refresh_blocks_over(sc.cells);
+    all_.refresh_blocks_over(sc.cells);
     std::vector<int> hits(points.size(), -1);
-    find_head_hits(test_, wide_head_, points, tips, hits);
+    find_head_hits(all_, wide_head_, points, tips, hits);
+    for (std::size_t k = 0; k < sc.cells.size(); ++k) heights[static_cast<std::size_t>(sc.cells[k])] = saved_[k];
+    all_.refresh_blocks_over(sc.cells);
     if (e.shell == 0) {
       // The surface against itself: every shell lies at the same depth under it.
       test_.clear();
@@ -331,7 +337,8 @@ class ReachabilityWalk {
   std::vector<int> buried_;  // owned cells with a layer slice just above the surface, in layer order
   MaterialHeights all_;     // everything printed so far
   MaterialHeights planar_;  // the planar layers alone
-  MaterialHeights test_;    // what one shell is tested against
+  MaterialHeights test_;    // a surface's own shells, as one shell tests against them
+  std::vector<float> saved_;  // all_ over a surface's cells while its own stack is lowered for a test
   std::vector<int> owner_;       // the surface (index) whose stack takes a cell, -1: none
   std::vector<int> owner_cell_;  // and the cell's index within that surface
   std::vector<ShellEvent> events_;

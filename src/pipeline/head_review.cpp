@@ -44,7 +44,11 @@ std::unique_ptr<HeadUnderside> make_head_underside(const PrintConfig& config, co
   if (cone) reach = std::min(config.printhead_cone_height_mm, max_height) / cone_slope;
   // A voxel lower: the FCL review of the toolpaths rounds the printed beads up to its voxels,
   // and should agree.
-  if (links) reach = std::max(reach, printer_links_reach_mm(*printer, tip, config.collision_voxel_mm, max_height));
+  std::unique_ptr<LowPrinterShapes> link_shapes;
+  if (links) {
+    link_shapes = std::make_unique<LowPrinterShapes>(*printer, tip, config.collision_voxel_mm, max_height);
+    reach = std::max(reach, link_shapes->reach_mm());
+  }
   // No offset longer than the part's diagonal can join two points of it.
   const double diagonal = std::hypot(size.x(), size.y());
   const int radius = static_cast<int>(std::ceil(std::min(reach, diagonal) / cell)) + 2;
@@ -55,7 +59,7 @@ std::unique_ptr<HeadUnderside> make_head_underside(const PrintConfig& config, co
     add_cone(*head, config.printhead_cone_angle_deg, std::min(config.printhead_cone_height_mm, max_height));
     tip_radius = std::max(tip_radius, tip_height / cone_slope);
   }
-  if (links) add_printer_links(*head, *printer, tip, config.collision_voxel_mm, max_height);
+  if (link_shapes) link_shapes->add_to(*head);
   head->set_tip_zone(tip_radius, tip_height);
   return head;
 }
