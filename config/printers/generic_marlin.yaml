@@ -60,8 +60,9 @@ end_gcode: |
   G28 X0 ; park X
   M84 ; motors off
 
-# The printhead for the collision check: both = the cone first (the thesis's model), then the
-# real head of printhead_urdf in FCL against an OctoMap of the printed volume; cone or urdf alone
+# The printhead the reachability check tests: both = the cone (the thesis's model) and the links
+# of printhead_urdf together, as one underside (cone or urdf alone also work); FCL against an
+# OctoMap of the toolpaths reviews the result when the printed volume is asked for
 collision_model: both
 printhead_urdf: urdf/e3d_slim.urdf
 # The cone of both is the E3D V6 nozzle's (its flank rises at 42.7 degrees for 3 mm; the code's

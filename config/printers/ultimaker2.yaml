@@ -70,7 +70,7 @@ nonplanar_min_area_mm2: 20
 printhead_cone_angle_deg: 8
 printhead_cone_height_mm: 50
 
-# The printhead for the collision check: both = the cone first, then the real head of
-# printhead_urdf in FCL against an OctoMap of the printed volume (cone or urdf alone also work)
+# The printhead the reachability check tests: both = the cone and the links of printhead_urdf
+# together, as one underside (cone or urdf alone also work)
 collision_model: both
 printhead_urdf: urdf/ultimaker2.urdf
