@@ -196,8 +196,13 @@ if(CATKIN_ENABLE_TESTING OR NOT DEFINED CATKIN_ENABLE_TESTING)
   target_link_libraries(test_reachability PRIVATE nps_sliced_part TBB::tbb GTest::gtest_main)
   list(APPEND NPS_TEST_TARGETS test_reachability)
   if(NPS_REACHABILITY_CTEST)
-    gtest_discover_tests(test_reachability WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60
-      PROPERTIES LABELS reachability TIMEOUT 1800)
+    # One process per head: its tests share one slicing of the 55 parts (a cache per process),
+    # which a process per test (gtest_discover_tests) would repeat for each.
+    foreach(head NozzleOnlyCone DefaultHead)
+      add_test(NAME Reachability${head} COMMAND test_reachability --gtest_filter=Reachability${head}.*
+        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+      set_tests_properties(Reachability${head} PROPERTIES LABELS reachability TIMEOUT 1800)
+    endforeach()
   endif()
 endif()
 
