@@ -95,6 +95,20 @@ std::vector<OptionSpec> build_option_table() {
       NPS_OPTION(machine_max_jerk_xy_mm_s, 0.0, 100.0),
       NPS_OPTION(machine_max_jerk_z_mm_s, 0.0, 100.0),
       NPS_OPTION(machine_max_jerk_e_mm_s, 0.0, 100.0),
+      // Support, bridges and overhangs
+      NPS_TEXT_OPTION(support),
+      NPS_OPTION(support_threshold_deg, 0.0, 89.0),
+      NPS_TEXT_OPTION(support_pattern),
+      NPS_OPTION(support_spacing_mm, 0.2, 50.0),
+      NPS_OPTION(support_z_distance_mm, 0.0, 5.0),
+      NPS_OPTION(support_xy_distance_mm, 0.0, 20.0),
+      NPS_OPTION(support_interface_layers, 0, 100),
+      NPS_OPTION(support_interface_spacing_mm, 0.1, 50.0),
+      NPS_OPTION(support_speed_mm_s, 1.0, 1000.0),
+      NPS_OPTION(support_interface_speed_mm_s, 1.0, 1000.0),
+      NPS_OPTION(bridge_flow_ratio, 0.1, 3.0),
+      NPS_OPTION(bridge_speed_mm_s, 1.0, 1000.0),
+      NPS_OPTION(overhang_speed_mm_s, 1.0, 1000.0),
       // Placement of the part
       NPS_OPTION(scale, 0.001, 1000.0),
       NPS_OPTION(rotation_deg, -360.0, 360.0),
@@ -177,6 +191,18 @@ const std::vector<std::string>& enum_names<IroningType>() {
 template <>
 const std::vector<std::string>& enum_names<CollisionModel>() {
   static const std::vector<std::string> names = {"cone", "urdf", "both"};
+  return names;
+}
+
+template <>
+const std::vector<std::string>& enum_names<SupportMode>() {
+  static const std::vector<std::string> names = {"off", "everywhere", "buildplate_only"};
+  return names;
+}
+
+template <>
+const std::vector<std::string>& enum_names<SupportPattern>() {
+  static const std::vector<std::string> names = {"rectilinear", "grid"};
   return names;
 }
 

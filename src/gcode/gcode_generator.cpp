@@ -43,6 +43,10 @@ double role_speed_mm_s(const PrintConfig& config, ExtrusionRole role) {
     case ExtrusionRole::Skirt:
     case ExtrusionRole::Brim: return config.skirt_speed_mm_s;
     case ExtrusionRole::Ironing: return config.ironing_speed_mm_s;
+    case ExtrusionRole::BridgeInfill: return config.bridge_speed_mm_s;
+    case ExtrusionRole::OverhangPerimeter: return config.overhang_speed_mm_s;
+    case ExtrusionRole::SupportMaterial: return config.support_speed_mm_s;
+    case ExtrusionRole::SupportInterface: return config.support_interface_speed_mm_s;
   }
   return config.perimeter_speed_mm_s;
 }

@@ -20,6 +20,7 @@
 #include "nonplanar_slicer/nonplanar/reachability.hpp"
 #include "nonplanar_slicer/nonplanar/shell_toolpaths.hpp"
 #include "nonplanar_slicer/pipeline/head_review.hpp"
+#include "nonplanar_slicer/pipeline/part_support.hpp"
 #include "nonplanar_slicer/slicing/classify_surfaces.hpp"
 #include "nonplanar_slicer/toolpaths/ironing.hpp"
 #include "nonplanar_slicer/toolpaths/layer_toolpaths.hpp"
@@ -84,8 +85,9 @@ std::vector<PlanarPath> first_layer_adhesion(const PrintConfig& config, const Ex
 
 // Finds the nonplanar surfaces, keeps what 'head' can reach of them and makes room for them;
 // notes say why when none is printed.
+// The support next to the surfaces waits for their shells; the rest is material the head meets.
 RoomPlan plan_nonplanar(const PrintConfig& c, const TriangleMesh& mesh, const HeadUnderside* head,
-                        SliceResult& result) {
+                        SliceResult& result, PartSupport& support) {
   if (!c.nonplanar_layers) return {};
   if (c.top_solid_layers == 0) {
     result.notes.push_back("nonplanar: top_solid_layers = 0 leaves no top shell to print nonplanar; sliced planar");
@@ -97,13 +99,15 @@ RoomPlan plan_nonplanar(const PrintConfig& c, const TriangleMesh& mesh, const He
   find.min_area_mm2 = c.nonplanar_min_area_mm2;
   find.resolution_mm = c.resolution_mm;
   result.surfaces = find_candidate_surfaces(mesh, find);
+  defer_support_near_surfaces(support, result.surfaces, result.layers, c);
   ReachabilityResult reach;
   if (head) {
     ReachabilityOptions options;
     options.shells = c.top_solid_layers;
     options.shell_height_mm = c.layer_height_mm;
     options.min_area_mm2 = c.nonplanar_min_area_mm2;
-    reach = check_reachability(mesh, result.layers, result.slices, result.surfaces, *head, options);
+    reach = check_reachability(mesh, result.layers, slices_with_support(result.slices, support), result.surfaces, *head,
+                               options);
     result.reachability_passes = reach.passes;
   }
   const auto printed = std::count_if(result.surfaces.begin(), result.surfaces.end(),
@@ -237,9 +241,13 @@ SliceResult Slicer::plan_once(const TriangleMesh& mesh, const ProgressCallback& 
   });
   check_something_to_print(result, c);
 
+  report_progress(progress, {"support", 0.25, -1});
+  PartSupport support = plan_part_support(c, mesh, result.layers, result.slices);
+  result.overhangs = support.summary;
+
   report_progress(progress, {"nonplanar", 0.3, -1});
   if (c.nonplanar_layers) result.head = make_head_underside(c, printer_.get(), result.part_bounds);
-  const RoomPlan room = plan_nonplanar(c, mesh, result.head.get(), result);
+  const RoomPlan room = plan_nonplanar(c, mesh, result.head.get(), result, support);
 
   report_progress(progress, {"perimeters", 0.4, -1});
   const Point seam_reference = scaled_point(result.part_bounds.max.x(), result.part_bounds.max.y() + 1000.0);
@@ -269,7 +277,7 @@ SliceResult Slicer::plan_once(const TriangleMesh& mesh, const ProgressCallback& 
   tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
     deadline.check("fill");
     island_paths[i] = build_island_paths(result.layers[i], perimeters[i], surfaces[i], options,
-                                         open_above.empty() ? nullptr : &open_above[i]);
+                                         open_above.empty() ? nullptr : &open_above[i], &support.overhangs[i]);
   });
 
   report_progress(progress, {"order", 0.8, -1});
@@ -295,6 +303,8 @@ SliceResult Slicer::plan_once(const TriangleMesh& mesh, const ProgressCallback& 
                        adhesion.end());
       }
     }
+    // Support goes first, with the skirt: the part's walls over it then find it in place.
+    for (PlanarPath& path : support_paths_of_layer(support, result.layers[i], c)) adhesion.push_back(std::move(path));
     result.toolpaths.push_back(order_layer(result.layers[i], std::move(adhesion),
                                            std::move(island_paths[i]), options, position));
     // The nonplanar shells homed here, deepest first, after the planar paths of the layer.
@@ -304,7 +314,18 @@ SliceResult Slicer::plan_once(const TriangleMesh& mesh, const ProgressCallback& 
       auto& layer_paths = result.toolpaths.back().paths;
       layer_paths.insert(layer_paths.end(), std::make_move_iterator(paths.begin()), std::make_move_iterator(paths.end()));
     }
+    // Support standing on (or next to) a surface homed here, now that its shells are printed.
+    for (const DeferredSupport& deferred : support.deferred) {
+      if (deferred.home_layer != static_cast<int>(i)) continue;
+      const auto found = std::find_if(result.surfaces.begin(), result.surfaces.end(),
+                                      [&](const NonplanarSurface& s) { return s.id == deferred.surface_id; });
+      const SurfaceHeightField surface(mesh, found->facets);
+      for (LayerToolpaths& layer : deferred_support_toolpaths(deferred, result.layers, surface, c, position))
+        result.toolpaths.push_back(std::move(layer));
+    }
   }
+  const std::string support_text = support_note(support, result.layers, c);
+  if (!support_text.empty()) result.notes.push_back(support_text);
 
   // Contours too small for one line leave only the skirt: as empty a print as no contour at all.
   const bool prints_part = std::any_of(result.toolpaths.begin(), result.toolpaths.end(), [](const LayerToolpaths& l) {

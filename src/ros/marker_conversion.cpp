@@ -96,6 +96,10 @@ std::string FeatureNamespace(const nps::ExtrusionPath& path) {
     case ExtrusionRole::Skirt:
     case ExtrusionRole::Brim: return "skirt_brim";
     case ExtrusionRole::Ironing: return "ironing";
+    case ExtrusionRole::BridgeInfill: return "bridge";
+    case ExtrusionRole::OverhangPerimeter: return "overhang_perimeter";
+    case ExtrusionRole::SupportMaterial:
+    case ExtrusionRole::SupportInterface: return "support";
   }
   return "perimeter";
 }

@@ -16,6 +16,10 @@ const char* role_name(ExtrusionRole role) {
     case ExtrusionRole::Skirt:
     case ExtrusionRole::Brim: return "Skirt/Brim";
     case ExtrusionRole::Ironing: return "Ironing";
+    case ExtrusionRole::BridgeInfill: return "Bridge infill";
+    case ExtrusionRole::OverhangPerimeter: return "Overhang perimeter";
+    case ExtrusionRole::SupportMaterial: return "Support material";
+    case ExtrusionRole::SupportInterface: return "Support material interface";
   }
   return "Perimeter";
 }

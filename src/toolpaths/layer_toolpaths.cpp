@@ -7,6 +7,7 @@
 
 #include "nonplanar_slicer/geometry/polygon_ops.hpp"
 #include "nonplanar_slicer/toolpaths/ironing.hpp"
+#include "nonplanar_slicer/toolpaths/overhang_perimeters.hpp"
 
 namespace nps {
 
@@ -29,6 +30,7 @@ ToolpathOptions toolpath_options(const PrintConfig& config, const Point& seam_re
   o.ironing = config.ironing;
   o.ironing_spacing_mm = config.ironing_spacing_mm;
   o.ironing_flow = config.ironing_flow_percent / 100.0;
+  o.bridge_flow_ratio = config.bridge_flow_ratio;
   return o;
 }
 
@@ -67,7 +69,8 @@ std::vector<IslandPaths> build_island_paths(const Layer& layer,
                                             const std::vector<IslandPerimeters>& islands,
                                             const LayerSurfaces& surfaces,
                                             const ToolpathOptions& options,
-                                            const ExPolygons* ironing_area) {
+                                            const ExPolygons* ironing_area,
+                                            const LayerOverhangs* overhangs) {
   const double width_mm = layer_extrusion_width_mm(options, layer);
   const coord_t spacing = scaled(line_spacing_mm(width_mm, layer.height_mm()));
   FillOptions solid;
@@ -104,9 +107,25 @@ std::vector<IslandPaths> build_island_paths(const Layer& layer,
     for (const GapFillLine& gap : island.gap_fill) {
       paths.fills.push_back({ExtrusionRole::GapFill, gap.line, false, gap.width_mm});
     }
+    if (overhangs && !overhangs->area.empty()) {
+      paths.overhang = intersection_ex(offset_ex(overhangs->area, scaled(0.5 * width_mm)), {island.island});
+    }
     const ExPolygons& area = island.fill_area;
     if (!area.empty()) {
-      add_fill(intersection_ex(surfaces.bottom, area), ExtrusionRole::BottomSolidInfill, solid, width_mm, paths.fills);
+      ExPolygons bottom = intersection_ex(surfaces.bottom, area);
+      if (overhangs) {
+        // Bridges take the bottom over their piece (reaching onto its anchors by a line).
+        for (const Bridge& bridge : overhangs->bridges) {
+          if (bottom.empty()) break;
+          const ExPolygons over = intersection_ex(bottom, offset_ex({bridge.area}, scaled(width_mm)));
+          if (over.empty()) continue;
+          FillOptions across = solid;
+          across.angle_deg = bridge.angle_deg;
+          add_fill(over, ExtrusionRole::BridgeInfill, across, width_mm, paths.fills);
+          bottom = diff_ex(bottom, over);
+        }
+      }
+      add_fill(bottom, ExtrusionRole::BottomSolidInfill, solid, width_mm, paths.fills);
       add_fill(intersection_ex(surfaces.top, area), ExtrusionRole::TopSolidInfill, solid, width_mm, paths.fills);
       add_fill(intersection_ex(surfaces.internal_solid, area), ExtrusionRole::SolidInfill, solid, width_mm, paths.fills);
       // Sparse infill reaches under the innermost wall a little, to bond with it.
@@ -144,6 +163,7 @@ void append_3d(std::vector<PlanarPath>& planar, const Layer& layer, const Toolpa
     extrusion.height_mm = layer.height_mm();
     extrusion.closed = path.closed;
     if (path.role == ExtrusionRole::Ironing) extrusion.flow_factor = ironing_flow;
+    if (path.role == ExtrusionRole::BridgeInfill) extrusion.flow_factor = options.bridge_flow_ratio;
     extrusion.points.reserve(simple.size());
     for (const Point& p : simple) extrusion.points.emplace_back(unscaled(p.X), unscaled(p.Y), layer.top_z_mm);
     out.paths.push_back(std::move(extrusion));
@@ -183,7 +203,9 @@ LayerToolpaths order_layer(const Layer& layer, std::vector<PlanarPath> skirt_and
     std::vector<PlanarPath> ordered;
     for (std::vector<PlanarPath>& group : island.perimeters) {
       order_nearest(group, position, options.seam);
-      ordered.insert(ordered.end(), group.begin(), group.end());
+      for (const PlanarPath& wall : group) {
+        for (PlanarPath& piece : split_overhanging(wall, island.overhang)) ordered.push_back(std::move(piece));
+      }
     }
     order_nearest(island.fills, position, options.seam);
     ordered.insert(ordered.end(), island.fills.begin(), island.fills.end());

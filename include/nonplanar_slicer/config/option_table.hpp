@@ -17,7 +17,8 @@ using OptionMember = std::variant<double PrintConfig::*, int PrintConfig::*, lon
                                   std::array<double, 2> PrintConfig::*,
                                   std::array<double, 3> PrintConfig::*,
                                   InfillPattern PrintConfig::*, SeamPosition PrintConfig::*,
-                                  CollisionModel PrintConfig::*, IroningType PrintConfig::*>;
+                                  CollisionModel PrintConfig::*, IroningType PrintConfig::*,
+                                  SupportMode PrintConfig::*, SupportPattern PrintConfig::*>;
 
 struct OptionSpec {
   const char* key;
@@ -37,6 +38,10 @@ template <>
 const std::vector<std::string>& enum_names<CollisionModel>();
 template <>
 const std::vector<std::string>& enum_names<IroningType>();
+template <>
+const std::vector<std::string>& enum_names<SupportMode>();
+template <>
+const std::vector<std::string>& enum_names<SupportPattern>();
 
 // All options in the order a profile lists them.
 const std::vector<OptionSpec>& option_table();

@@ -18,6 +18,11 @@ enum class IroningType { Off, Top, Topmost };
 // Which printhead model judges the nonplanar surfaces: the thesis's cone (2D, per layer), the
 // URDF head in FCL against an OctoMap of the printed volume, or both (the cone first).
 enum class CollisionModel { Cone, Urdf, Both };
+// Support material: none, under every overhang (also standing on the part), or only where the
+// column reaches the bed with nothing of the part below it.
+enum class SupportMode { Off, Everywhere, BuildplateOnly };
+// Support lines: parallel lines that stack layer on layer, or a grid of two crossing sets.
+enum class SupportPattern { Rectilinear, Grid };
 
 // Flat on purpose: the YAML keys are these member names, so profiles, --set and the ROS
 // service all speak the same words. Stages take narrower option structs built from this.
@@ -135,6 +140,23 @@ struct PrintConfig {
   double collision_sample_spacing_mm = 0.5;  // nozzle positions checked along each path
   // The tip touches what it prints: material this close to it is no collision.
   double collision_tip_clearance_mm = 0.3;
+
+  // Support, bridges and overhangs (issue 12). An overhang is the part of a layer farther out
+  // than the layer below by more than layer height x tan(support_threshold_deg): the threshold
+  // is the wall's angle from vertical (45 deg walls hold themselves, 70 deg ones do not).
+  SupportMode support = SupportMode::Off;
+  double support_threshold_deg = 50.0;
+  SupportPattern support_pattern = SupportPattern::Rectilinear;
+  double support_spacing_mm = 2.0;       // between support lines
+  double support_z_distance_mm = 0.2;    // air between support and the part above (and below)
+  double support_xy_distance_mm = 0.6;   // air between support lines and the part's walls
+  int support_interface_layers = 2;      // dense layers at the top of the support
+  double support_interface_spacing_mm = 0.5;
+  double support_speed_mm_s = 60.0;
+  double support_interface_speed_mm_s = 40.0;
+  double bridge_flow_ratio = 1.0;        // of the normal line volume, for bridge infill
+  double bridge_speed_mm_s = 25.0;
+  double overhang_speed_mm_s = 15.0;     // walls over air
 
   // Placement of the part
   double scale = 1.0;

@@ -16,6 +16,7 @@
 #include "nonplanar_slicer/geometry/triangle_mesh.hpp"
 #include "nonplanar_slicer/nonplanar/nonplanar_surface.hpp"
 #include "nonplanar_slicer/slicing/layers.hpp"
+#include "nonplanar_slicer/slicing/overhangs.hpp"
 #include "nonplanar_slicer/slicing/slice_mesh.hpp"
 #include "nonplanar_slicer/toolpaths/extrusion_path.hpp"
 
@@ -52,6 +53,8 @@ struct SliceResult {
   GcodeStats gcode;
   double slicing_time_s = 0.0;
   std::vector<std::string> notes;  // what the user should know (repairs, ...)
+  // What overhangs beyond support_threshold_deg (whether or not support prints under it).
+  OverhangSummary overhangs;
 };
 
 // Places 'mesh' on the bed by the placement options of 'config' (scale, rotation, centre or

@@ -20,6 +20,10 @@ enum class ExtrusionRole {
   Skirt,              // priming loops around the part
   Brim,               // adhesion loops attached to the first layer
   Ironing,            // the nozzle smoothing a top surface again with little flow
+  BridgeInfill,       // lines across air from one anchor to another, in the bridge direction
+  OverhangPerimeter,  // wall pieces with nothing under them within the support threshold
+  SupportMaterial,    // the removable columns under overhangs
+  SupportInterface,   // the dense top layers of the support, under the part
 };
 
 // The ;TYPE: comment PrusaSlicer's G-code viewer reads for 'role' ("External perimeter", ...).

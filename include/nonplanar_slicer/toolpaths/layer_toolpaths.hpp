@@ -6,6 +6,7 @@
 #include "nonplanar_slicer/config/print_config.hpp"
 #include "nonplanar_slicer/slicing/classify_surfaces.hpp"
 #include "nonplanar_slicer/slicing/layers.hpp"
+#include "nonplanar_slicer/slicing/overhangs.hpp"
 #include "nonplanar_slicer/toolpaths/extrusion_path.hpp"
 #include "nonplanar_slicer/toolpaths/infill.hpp"
 #include "nonplanar_slicer/toolpaths/path_ordering.hpp"
@@ -28,6 +29,7 @@ struct ToolpathOptions {
   IroningType ironing = IroningType::Off;
   double ironing_spacing_mm = 0.1;
   double ironing_flow = 0.15;  // 0..1 of a solid layer's volume over the ironed area
+  double bridge_flow_ratio = 1.0;  // of a line's volume, for bridge infill
 };
 
 // The toolpath options of 'config'; 'seam_reference' is the fixed point aligned seams aim at.
@@ -50,16 +52,22 @@ struct IslandPaths {
   std::vector<PlanarPath> fills;       // gap fill and infill, ordered later by proximity
   std::vector<PlanarPath> ironing;     // printed after everything else of the layer
   Point anchor;                        // a point of the island, for ordering islands
+  // Where walls hang over air (the layer's overhangs grown by half a line): their pieces there
+  // print as overhang perimeters.
+  ExPolygons overhang;
 };
 
 // Builds the unordered paths of every island of a layer. Solid surfaces get 100 % rectilinear
 // fill, the direction turning 90 degrees each layer; sparse ones the chosen pattern. With
-// ironing on, top surfaces are ironed (only within 'ironing_area' when it is given).
+// ironing on, top surfaces are ironed (only within 'ironing_area' when it is given). With
+// 'overhangs', bottoms over a bridge get bridge infill in the bridge's direction and walls over
+// an overhang are marked for overhang perimeters.
 std::vector<IslandPaths> build_island_paths(const Layer& layer,
                                             const std::vector<IslandPerimeters>& islands,
                                             const LayerSurfaces& surfaces,
                                             const ToolpathOptions& options,
-                                            const ExPolygons* ironing_area = nullptr);
+                                            const ExPolygons* ironing_area = nullptr,
+                                            const LayerOverhangs* overhangs = nullptr);
 
 // Orders a layer's paths (skirt and brim first, then island by island, nearest first, then
 // the ironing of all islands), opens loops at their seams, simplifies (Douglas-Peucker) and lifts them to the layer's height.
