@@ -86,7 +86,7 @@ LayerOverhangs overhangs_of_layer(const ExPolygons& slice, const ExPolygons& bel
     }
   }
   if (!out.unsupported.empty()) {
-    out.underside_mm2 = area_mm2(intersection_ex(diff_ex(slice, below), offset_ex(out.unsupported, reach + width)));
+    out.underside = intersection_ex(diff_ex(slice, below), offset_ex(out.unsupported, reach + width));
   }
   return out;
 }
@@ -109,7 +109,7 @@ OverhangSummary summarize_overhangs(const std::vector<LayerOverhangs>& overhangs
     const ExPolygons& here = overhangs[i].unsupported;
     summary.bridges += static_cast<int>(overhangs[i].bridges.size());
     if (here.empty()) continue;
-    summary.unsupported_area_mm2 += overhangs[i].underside_mm2;
+    summary.unsupported_area_mm2 += area_mm2(overhangs[i].underside);
     // A region starts where the layer below has no unsupported region under it.
     const bool continues = i > 0 && !intersection_ex(here, offset_ex(overhangs[i - 1].unsupported, scaled(1.0))).empty();
     if (!continues) summary.start_layers.push_back(static_cast<int>(i));

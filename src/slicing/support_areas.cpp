@@ -44,26 +44,27 @@ std::vector<LayerSupport> plan_support_areas(const std::vector<Layer>& layers, c
   std::vector<ExPolygons> incoming(n);
   bool any = false;
   for (std::size_t j = 1; j < n && j < overhangs.size(); ++j) {
-    if (overhangs[j].unsupported.empty()) continue;
+    if (overhangs[j].underside.empty()) continue;
     const double highest_top = layers[j].bottom_z_mm - o.z_distance_mm + kEpsilonMm;
     std::size_t i = j;
     while (i-- > 0 && layers[i].top_z_mm > highest_top) {}
     if (i >= n) continue;  // no layer fits under it: it lies too close to the bed
-    incoming[i].insert(incoming[i].end(), overhangs[j].unsupported.begin(), overhangs[j].unsupported.end());
+    incoming[i].insert(incoming[i].end(), overhangs[j].underside.begin(), overhangs[j].underside.end());
     any = true;
   }
   if (!any) return result;
   std::vector<ExPolygons> blocked(n);
   tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) { blocked[i] = keep_out_of(layers, slices, gap_slices, i, o); });
 
-  // Top down: what arrives joins the columns; the part and its gaps cut them (they stand on it).
+  // Top down: what arrives joins the columns, which stop where they meet the part (they stand
+  // on it); each layer prints them kept out of the part by the gaps.
   std::vector<ExPolygons> support(n);
   ExPolygons carry;
   for (std::size_t i = n; i-- > 0;) {
     if (!incoming[i].empty()) carry = union_ex(carry, union_ex(incoming[i]));
     if (carry.empty()) continue;
-    carry = without_specks(diff_ex(carry, blocked[i]), o.extrusion_width_mm);
-    support[i] = carry;
+    carry = diff_ex(carry, slices[i]);
+    support[i] = without_specks(diff_ex(carry, blocked[i]), o.extrusion_width_mm);
   }
   // Bottom up: on the bed alone a column stays only where the layer under it has support.
   if (o.buildplate_only) {

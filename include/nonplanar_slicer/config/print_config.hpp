@@ -149,9 +149,9 @@ struct PrintConfig {
   SupportPattern support_pattern = SupportPattern::Rectilinear;
   double support_spacing_mm = 2.0;       // between support lines
   double support_z_distance_mm = 0.2;    // air between support and the part above (and below)
-  double support_xy_distance_mm = 0.6;   // air between support lines and the part's walls
+  double support_xy_distance_mm = 0.3;   // air between support beads and the part's walls
   int support_interface_layers = 2;      // dense layers at the top of the support
-  double support_interface_spacing_mm = 0.5;
+  double support_interface_spacing_mm = 0.4;  // at or below the line spacing: solid
   double support_speed_mm_s = 60.0;
   double support_interface_speed_mm_s = 40.0;
   double bridge_flow_ratio = 1.0;        // of the normal line volume, for bridge infill

@@ -30,8 +30,9 @@ struct LayerOverhangs {
   std::vector<Bridge> bridges;   // the pieces of 'area' that are bridges
   ExPolygons unsupported;        // 'area' without the bridges: what needs support
   // The layer's whole step out over the layer below where it needs support (the overhang plus
-  // the strip the support angle would have held): summed over layers, the underside seen from below.
-  double underside_mm2 = 0.0;
+  // the strip the support angle would have held): over the layers, the underside seen from below.
+  // Support carries this, so the steps of a slope join into one area under it.
+  ExPolygons underside;
 };
 
 // The overhangs of every layer of 'slices' (the full part, before any room is made for
