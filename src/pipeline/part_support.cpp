@@ -12,7 +12,6 @@
 namespace nps {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // Overhang below this in all is noise of a faceted mesh: no note.
 constexpr double kNoteAreaMm2 = 1.0;
 constexpr std::size_t kListedStarts = 5;
@@ -63,9 +62,8 @@ PartSupport plan_part_support(const PrintConfig& c, const TriangleMesh& mesh, co
 }
 
 void defer_support_near_surfaces(PartSupport& support, const std::vector<NonplanarSurface>& surfaces,
-                                 const std::vector<Layer>& layers, const PrintConfig& c) {
+                                 const std::vector<Layer>& layers) {
   if (std::none_of(support.areas.begin(), support.areas.end(), has_support)) return;
-  const double reach_mm = c.printhead_cone_height_mm / std::tan(c.printhead_cone_angle_deg * kPi / 180.0);
   for (const NonplanarSurface& s : surfaces) {
     if (s.verdict == SurfaceVerdict::Rejected || s.found_projection.empty()) continue;
     DeferredSupport deferred;
@@ -73,7 +71,7 @@ void defer_support_near_surfaces(PartSupport& support, const std::vector<Nonplan
     deferred.home_layer = home_layer_of(layers, s.z_max_mm);
     deferred.surface_area = s.found_projection;
     if (deferred.home_layer < 0) continue;
-    const ExPolygons zone = offset_ex(s.found_projection, scaled(reach_mm));
+    const ExPolygons& zone = s.found_projection;
     for (int i = 0; i <= deferred.home_layer && i < static_cast<int>(support.areas.size()); ++i) {
       LayerSupport& here = support.areas[static_cast<std::size_t>(i)];
       if (here.empty()) continue;

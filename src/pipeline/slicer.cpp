@@ -99,7 +99,7 @@ RoomPlan plan_nonplanar(const PrintConfig& c, const TriangleMesh& mesh, const He
   find.min_area_mm2 = c.nonplanar_min_area_mm2;
   find.resolution_mm = c.resolution_mm;
   result.surfaces = find_candidate_surfaces(mesh, find);
-  defer_support_near_surfaces(support, result.surfaces, result.layers, c);
+  defer_support_near_surfaces(support, result.surfaces, result.layers);
   ReachabilityResult reach;
   if (head) {
     ReachabilityOptions options;

@@ -19,15 +19,22 @@ ExPolygons without_specks(const ExPolygons& areas, double width_mm) {
   return kept;
 }
 
-// Where the support of layer 'i' may not go: the part on that layer, the part within the z gap
-// below it, each grown by the xy gap plus half a line (line centres go inside the support).
+// Where the support of layer 'i' may not go: the part on that layer and within the z gap below
+// it, grown by the xy gap plus half a line (line centres go inside the support), and the part
+// within the z gap above it, grown by half a line (no bead of it under the part there).
 ExPolygons keep_out_of(const std::vector<Layer>& layers, const std::vector<ExPolygons>& slices,
                        const std::vector<ExPolygons>& gap_slices, std::size_t i, const SupportAreaOptions& o) {
   ExPolygons part = slices[i];
   const double lowest = layers[i].bottom_z_mm - o.z_distance_mm + kEpsilonMm;
   for (std::size_t k = i; k-- > 0 && layers[k].top_z_mm > lowest;) part.insert(part.end(), slices[k].begin(), slices[k].end());
   if (i < gap_slices.size()) part.insert(part.end(), gap_slices[i].begin(), gap_slices[i].end());
-  return offset_ex(union_ex(part), scaled(o.xy_distance_mm + 0.5 * o.extrusion_width_mm));
+  ExPolygons above;
+  const double highest = layers[i].top_z_mm + o.z_distance_mm - kEpsilonMm;
+  for (std::size_t k = i + 1; k < slices.size() && k < layers.size() && layers[k].bottom_z_mm < highest; ++k)
+    above.insert(above.end(), slices[k].begin(), slices[k].end());
+  ExPolygons out = offset_ex(union_ex(part), scaled(o.xy_distance_mm + 0.5 * o.extrusion_width_mm));
+  if (!above.empty()) out = union_ex(out, offset_ex(union_ex(above), scaled(0.5 * o.extrusion_width_mm)));
+  return out;
 }
 
 }  // namespace

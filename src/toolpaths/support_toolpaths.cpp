@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "nonplanar_slicer/geometry/polygon_ops.hpp"
 #include "nonplanar_slicer/toolpaths/infill.hpp"
 #include "nonplanar_slicer/toolpaths/layer_toolpaths.hpp"
 
@@ -43,7 +44,14 @@ std::vector<PlanarPath> plan_support_paths(const LayerSupport& support, int laye
   interface.angle_deg = o.angle_deg + 90.0;
   interface.density = std::min(1.0, spacing_mm / std::max(spacing_mm, o.interface_spacing_mm));
   add_lines(support.body, ExtrusionRole::SupportMaterial, body, o.extrusion_width_mm, paths);
-  add_lines(support.interface, ExtrusionRole::SupportInterface, interface, o.extrusion_width_mm, paths);
+  // The interface is outlined first: the lines inside end on the grid, up to a spacing short of
+  // the edge, and the part's walls above the edge of the support need it there.
+  for (const ExPolygon& piece : support.interface) {
+    paths.push_back({ExtrusionRole::SupportInterface, piece.contour, true, o.extrusion_width_mm});
+    for (const Polygon& hole : piece.holes) paths.push_back({ExtrusionRole::SupportInterface, hole, true, o.extrusion_width_mm});
+  }
+  add_lines(offset_ex(support.interface, -scaled(spacing_mm)), ExtrusionRole::SupportInterface, interface,
+            o.extrusion_width_mm, paths);
   return paths;
 }
 

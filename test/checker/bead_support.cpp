@@ -33,7 +33,7 @@ class BeadReplay {
       Worst drop, z_gap, xy_gap;
       for (int k = 0; k < steps; ++k) {
         const Vec3 p = m.from + (m.to - m.from) * ((k + 0.5) / steps);
-        const double height = p.z() <= o_.first_layer_height_mm + 1e-6 ? o_.first_layer_height_mm : o_.layer_height_mm;
+        const double height = bead_height(m, p.z());
         if (kind == BeadKind::Wall) {
           ++report.wall_samples;
           judge_wall(p, height, 0.5 * m.width_mm, drop);
@@ -42,7 +42,7 @@ class BeadReplay {
         judge_gaps(p, height, 0.5 * m.width_mm, kind == BeadKind::Support, z_gap, xy_gap);
       }
       if (kind == BeadKind::Support) {
-        const double height = m.to.z() <= o_.first_layer_height_mm + 1e-6 ? o_.first_layer_height_mm : o_.layer_height_mm;
+        const double height = bead_height(m, m.to.z());
         report.support_mm3 += m.width_mm * height * (m.to - m.from).head<2>().norm();
       }
       record(drop, m, role, report.unsupported_walls);
@@ -54,6 +54,12 @@ class BeadReplay {
 
  private:
   static constexpr float kNone = -1e30f;
+
+  // The bead's height as the G-code says (;HEIGHT:), else from the layer plan.
+  double bead_height(const Move& m, double z) const {
+    if (m.height_mm > 0.0) return m.height_mm;
+    return z <= o_.first_layer_height_mm + 1e-6 ? o_.first_layer_height_mm : o_.layer_height_mm;
+  }
 
   template <typename Visit>
   void for_cells_near(const Vec3& p, double radius, Visit visit) const {

@@ -10,6 +10,7 @@
 namespace nps::check {
 
 struct BeadSupportOptions {
+  // Bead heights where the G-code has no ;HEIGHT: comment.
   double layer_height_mm = 0.2;
   double first_layer_height_mm = 0.3;
   // A wall bead is held when material lies under its footprint no more than this many layer

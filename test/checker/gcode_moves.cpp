@@ -30,6 +30,7 @@ struct ReaderState {
   double e = 0.0;
   bool relative_xyz = false, relative_e = false;
   double width = 0.0;
+  double height = 0.0;  // 0 until a ;HEIGHT: comment
   int surface = -1;
   double depth = 0.0;
   int role = -1;
@@ -50,6 +51,9 @@ void read_comment(const std::string& comment, int line, ReaderState& s, MoveList
   } else if (starts_with(comment, "WIDTH:")) {
     s.width = number(trim(comment.substr(6)), line, "width");
     if (!(s.width > 0.0)) throw std::invalid_argument("G-code line " + std::to_string(line) + ": width must be > 0 mm");
+  } else if (starts_with(comment, "HEIGHT:")) {
+    s.height = number(trim(comment.substr(7)), line, "height");
+    if (!(s.height > 0.0)) throw std::invalid_argument("G-code line " + std::to_string(line) + ": height must be > 0 mm");
   } else if (starts_with(comment, "NONPLANAR:")) {
     const std::string rest = trim(comment.substr(10));
     if (rest == "none") {
@@ -113,6 +117,7 @@ void read_command(const std::string& code, int line, ReaderState& s, MoveList& o
     m.to = to;
     m.extrusion = e - s.e > 1e-9 && (to - s.position).head<2>().norm() > 1e-9;
     m.width_mm = s.width;
+    m.height_mm = s.height;
     m.surface = s.surface;
     m.depth_mm = s.depth;
     m.role = s.role;

@@ -13,6 +13,7 @@ struct Move {
   Vec3 from = Vec3::Zero(), to = Vec3::Zero();
   bool extrusion = false;  // E grows while the head moves in XY
   double width_mm = 0.0;   // last ;WIDTH: (the default before the first)
+  double height_mm = 0.0;  // last ;HEIGHT: (0 before the first)
   int surface = -1;        // ;NONPLANAR:surface <id>, -1 after ;NONPLANAR:none or before any
   double depth_mm = 0.0;   // ;NONPLANAR:... depth <mm>: 0 is the visible top shell
   int role = -1;           // index into MoveList::roles of the last ;TYPE:, -1 before any

@@ -97,6 +97,21 @@ TEST(SupportEverywhere, HoldsASeventyDegreeWall) {
   expect_fully_supported(print(models::make_leaning_block(6.0, 6.0, 5.0, 70.0), c), c);
 }
 
+TEST(SupportEverywhere, TheGapChecksCatchSupportLaidAgainstThePart) {
+  // Support printed with no gaps, judged against the default gaps: the checks must say so.
+  PrintConfig touching = config_with("everywhere");
+  touching.support_z_distance_mm = 0.0;
+  touching.support_xy_distance_mm = 0.0;
+  Printed p = print(t_part(), touching);
+  check::BeadSupportOptions o;
+  o.z_distance_mm = PrintConfig().support_z_distance_mm;
+  o.xy_distance_mm = PrintConfig().support_xy_distance_mm;
+  const check::BeadSupportReport judged =
+      check::check_bead_support(p.moves, check::frame_for(p.moves, Vec2::Zero(), Vec2::Zero(), o.cell_mm), o);
+  EXPECT_FALSE(judged.z_gap_faults.empty()) << "the cap lies straight on its support";
+  EXPECT_FALSE(judged.xy_gap_faults.empty()) << "the support stands against the column";
+}
+
 TEST(SupportOff, TheReplayFindsTheTAndTheSeventyDegreeWallOnAir) {
   const PrintConfig c = config_with("off");
   const Printed t = print(t_part(), c);

@@ -17,8 +17,8 @@
 
 namespace nps {
 
-// Support that stands on, or within the head's reach of, a nonplanar surface: printed after the
-// surface's shells, at the end of its home layer, layer by layer upwards.
+// Support that stands on a nonplanar surface (inside its projection, at or below its home layer):
+// printed after the surface's shells, at the end of its home layer, layer by layer upwards.
 struct DeferredSupport {
   int surface_id = 0;
   int home_layer = 0;
@@ -38,10 +38,13 @@ struct PartSupport {
 PartSupport plan_part_support(const PrintConfig& config, const TriangleMesh& mesh, const std::vector<Layer>& layers,
                               const std::vector<ExPolygons>& slices);
 
-// Moves the support within the head's reach of each surface of 'surfaces' not rejected (cone
-// reach of 'config') at or below the surface's home layer into 'support.deferred'.
+// Moves the support inside the found projection of each surface of 'surfaces' not rejected, at
+// or below the surface's home layer, into 'support.deferred'. The support beside a surface stays
+// in its layers: the reachability walk sees it (slices_with_support) and keeps the head's reach
+// of it out of the surface, so no shell is printed within the head's reach of support printed
+// before it. (Deferring that support too would send the head down beside the part's walls.)
 void defer_support_near_surfaces(PartSupport& support, const std::vector<NonplanarSurface>& surfaces,
-                                 const std::vector<Layer>& layers, const PrintConfig& config);
+                                 const std::vector<Layer>& layers);
 
 // 'slices' with the support printed with each layer added: the material the reachability walk sees.
 std::vector<ExPolygons> slices_with_support(const std::vector<ExPolygons>& slices, const PartSupport& support);

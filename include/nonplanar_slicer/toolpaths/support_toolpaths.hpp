@@ -21,7 +21,8 @@ struct SupportPathOptions {
 SupportPathOptions support_path_options(const PrintConfig& config);
 
 // The unordered support paths of 'support' on layer 'layer_index' of 'height_mm'. The body lines
-// keep one direction on every layer so they stack into walls; the interface lines cross them.
+// keep one direction on every layer so they stack into walls; the interface is outlined by a loop
+// along its edge and filled with lines across the body's.
 // The first layer's body is as dense as the interface, so it holds on the bed.
 std::vector<PlanarPath> plan_support_paths(const LayerSupport& support, int layer_index, double height_mm,
                                            const SupportPathOptions& options);
