@@ -324,6 +324,11 @@ SliceResult Slicer::plan_once(const TriangleMesh& mesh, const ProgressCallback& 
         result.toolpaths.push_back(std::move(layer));
     }
   }
+  // Deferred support adds layers: the index is the print position (unique, as a sequential print
+  // keeps it), which markers and collision reports name.
+  if (!support.deferred.empty()) {
+    for (std::size_t k = 0; k < result.toolpaths.size(); ++k) result.toolpaths[k].index = static_cast<int>(k);
+  }
   const std::string support_text = support_note(support, result.layers, c);
   if (!support_text.empty()) result.notes.push_back(support_text);
 

@@ -35,6 +35,9 @@ std_msgs::ColorRGBA FeatureColor(const std::string& ns) {
   if (ns == "nonplanar_solid") return Rgba(0.0f, 0.4f, 0.9f);
   if (ns == "skirt_brim") return Rgba(0.0f, 0.6f, 0.5f);
   if (ns == "gap_fill") return Rgba(1.0f, 1.0f, 1.0f);
+  if (ns == "support") return Rgba(0.3f, 0.9f, 0.3f);
+  if (ns == "bridge") return Rgba(0.3f, 0.5f, 1.0f);
+  if (ns == "overhang_perimeter") return Rgba(0.1f, 0.2f, 0.9f);
   if (ns == "travel") return Rgba(0.5f, 0.5f, 0.5f, 0.4f);
   return Rgba(0.8f, 0.8f, 0.8f);
 }

@@ -61,10 +61,11 @@ Bridge best_bridge(const ExPolygon& piece, const ExPolygons& anchors, coord_t sp
   return best;
 }
 
-LayerOverhangs overhangs_of_layer(const ExPolygons& slice, const ExPolygons& below, double height_mm,
+// The overhangs of 'slice' over 'below', cut 'rise_mm' lower.
+LayerOverhangs overhangs_of_layer(const ExPolygons& slice, const ExPolygons& below, double rise_mm,
                                   const OverhangOptions& o) {
   LayerOverhangs out;
-  const coord_t reach = scaled(height_mm * std::tan(o.threshold_deg * kPi / 180.0));
+  const coord_t reach = scaled(rise_mm * std::tan(o.threshold_deg * kPi / 180.0));
   // Slivers along walls at the threshold (facets, rounding) are no overhang.
   const coord_t noise = scaled(0.01);
   const ExPolygons raw = diff_ex(slice, offset_ex(below, reach));

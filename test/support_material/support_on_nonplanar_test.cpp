@@ -77,5 +77,26 @@ TEST(SupportOnNonplanarTop, WaitsForTheShellsFollowsTheSurfaceAndHoldsTheRoof) {
                                          << (replay.collisions.empty() ? "" : replay.collisions.front().describe());
 }
 
+TEST(SupportBuildplateOnly, KeepsTheColumnsOnTheBedAndNoneOnThePart) {
+  const double size = 16.0;
+  const TriangleMesh part = models::make_dome_under_roof(40.0, size, 3.0, 16, 3.0, 6.0, 2.0, 1.6);
+  const PrintConfig c = check::shipped_profile("generic_marlin", {{"support", "buildplate_only"}, {"skirts", "0"}});
+  const Slicer slicer(c);
+  SliceResult result = slicer.plan(part);
+  std::ostringstream out;
+  slicer.write_gcode(result, out);
+  const check::MoveList moves = check::read_moves(out.str(), c.extrusion_width_mm);
+  TriangleMesh placed = part;
+  place_part(placed, c);
+  const double block_end = placed.bounds().min.x() + size;
+  int on_block = 0, beside = 0;
+  for (const check::Move& m : moves.moves) {
+    if (!m.extrusion || m.role < 0 || moves.roles[static_cast<std::size_t>(m.role)].rfind("Support material", 0) != 0) continue;
+    (std::max(m.from.x(), m.to.x()) < block_end ? on_block : beside) += 1;
+  }
+  EXPECT_EQ(on_block, 0) << "buildplate_only: support over the block stands on the part";
+  EXPECT_GT(beside, 0) << "the roof over the gap between block and post reaches the bed: it gets support";
+}
+
 }  // namespace
 }  // namespace nps

@@ -10,7 +10,7 @@ namespace nps {
 
 struct OverhangOptions {
   // The steepest wall, from vertical, that holds itself: a layer may stand out over the one
-  // below by layer height x tan(threshold_deg).
+  // below by the rise between their cuts x tan(threshold_deg).
   double threshold_deg = 50.0;
   double extrusion_width_mm = 0.45;
   // Overhang pieces smaller than this are facet noise, not overhangs.
