@@ -16,7 +16,6 @@
 namespace nps {
 namespace {
 
-constexpr float kNoMaterial = -HeadUnderside::kNone;
 // Material beyond the part's bounds does not exist; a margin keeps the border cells honest.
 constexpr double kGridMarginMm = 1.0;
 // How far the slices may stand out of a surface's projection by rounding (the old cone check's
@@ -36,7 +35,7 @@ struct SurfaceCells {
   std::vector<std::vector<char>> lower_blocked;  // per shell >= 1: that shell cannot print there
   float tip_allowance = 0.0f;  // the surface may fall this much within a cell from its centre
   int home = 0;
-  std::map<std::string, double> cut_by_part;  // mm2 cut, by the part of the head that hit
+  std::map<std::string, double> cut_by_part;  // mm2 cut (with the neighbours), by the part of the head that hit
   int first_cut_layer = -1;
 };
 
@@ -87,8 +86,11 @@ class ReachabilityWalk {
         planar_(grid),
         test_(grid),
         owner_(grid.size(), -1),
-        owner_cell_(grid.size(), -1) {
-    for (const ExPolygons& slice : slices) rasters_.push_back(rasterize(grid, slice));
+        owner_cell_(grid.size(), -1),
+        reach_(wide_head.head()),
+        cut_in_pass_(grid.size(), 0),
+        changed_(grid.size(), 0) {
+    double highest_surface = -HeadUnderside::kNone;
     for (std::size_t s = 0; s < surfaces.size(); ++s) {
       const SurfaceCells& sc = surfaces[s];
       for (std::size_t k = 0; k < sc.cells.size(); ++k) {
@@ -99,8 +101,45 @@ class ReachabilityWalk {
       }
       for (int shell = 0; shell < options.shells; ++shell)
         events_.push_back({std::max(0, sc.home - shell), static_cast<int>(s), shell});
+      highest_surface = std::max(highest_surface, sc.surface->z_max_mm);
     }
-    mark_buried(layers, options.shell_height_mm);
+    // Per row, the owned cells' columns, in order.
+    std::vector<std::vector<int>> owned_columns(static_cast<std::size_t>(grid.rows));
+    for (int y = 0; y < grid.rows; ++y)
+      for (int x = 0; x < grid.columns; ++x)
+        if (owner_[grid.index(x, y)] >= 0) owned_columns[static_cast<std::size_t>(y)].push_back(x);
+    // Each layer's cells split once into runs printed planar in every pass (a plain max) and
+    // the cells where a surface's stack may take the layer's place, which the walk decides;
+    // layers above every shell and every buried test are never walked.
+    const double thickness = options.shells * options.shell_height_mm;
+    const double last_z = highest_surface + 1.5 * options.shell_height_mm;
+    free_runs_.resize(layers.size());
+    owned_cells_.resize(layers.size());
+    for (std::size_t j = 0; j < layers.size() && layers[j].slice_z_mm <= last_z + 1e-9; ++j) {
+      for (const CellRun& run : rasterize(grid, slices[j])) {
+        const std::vector<int>& owned = owned_columns[static_cast<std::size_t>(run.y)];
+        int start = run.x0;
+        for (auto it = std::lower_bound(owned.begin(), owned.end(), run.x0); it != owned.end() && *it <= run.x1; ++it) {
+          const std::size_t q = grid.index(*it, run.y);
+          const double above = layers[j].slice_z_mm - cell_height(q);
+          if (above > 1e-6 && above <= 1.5 * options.shell_height_mm) buried_.push_back(static_cast<int>(q));
+          if (!in_stack(q, layers[j].slice_z_mm, thickness)) continue;
+          if (*it > start) free_runs_[j].push_back({run.y, start, *it - 1});
+          owned_cells_[j].push_back(static_cast<int>(grid.index(*it, run.y)));
+          start = *it + 1;
+        }
+        if (start <= run.x1) free_runs_[j].push_back({run.y, start, run.x1});
+      }
+    }
+    mark_buried();
+    // The highest material can stand while layer j prints: its top, or a shell printed by then.
+    ceiling_.resize(layers.size());
+    for (std::size_t j = 0; j < layers.size(); ++j) {
+      ceiling_[j] = static_cast<float>(layers[j].top_z_mm);
+      for (const SurfaceCells& sc : surfaces)
+        if (sc.home - options.shells + 1 <= static_cast<int>(j))
+          ceiling_[j] = std::max(ceiling_[j], static_cast<float>(sc.surface->z_max_mm));
+    }
     // The print order of plan_once: by layer, the deeper shells of a layer first.
     std::stable_sort(events_.begin(), events_.end(), [](const ShellEvent& a, const ShellEvent& b) {
       return a.layer != b.layer ? a.layer < b.layer : a.shell > b.shell;
@@ -109,33 +148,41 @@ class ReachabilityWalk {
 
   // Where the part goes on right above a surface (a post standing on it, another shell of the
   // mesh over it), the surface is inside the part, not its top: it prints planar.
-  void mark_buried(const std::vector<Layer>& layers, double layer_height_mm) {
-    const double cell_area = grid_.cell_mm * grid_.cell_mm;
-    for (std::size_t j = 0; j < layers.size(); ++j) {
-      const double slice_z = layers[j].slice_z_mm;
-      for (const CellRun& run : rasters_[j]) {
-        for (int x = run.x0; x <= run.x1; ++x) {
-          const std::size_t q = grid_.index(x, run.y);
-          if (owner_[q] < 0) continue;
-          SurfaceCells& sc = surfaces_[static_cast<std::size_t>(owner_[q])];
-          const auto k = static_cast<std::size_t>(owner_cell_[q]);
-          const double above = slice_z - sc.height[k];
-          if (!sc.tested[k] || !sc.kept[k] || above <= 1e-6 || above > 1.5 * layer_height_mm) continue;
-          sc.cut_by_part["the part itself, standing on it"] += cell_area;
-          cut_with_neighbours(owner_[q], k);
-        }
-      }
+  void mark_buried() {
+    for (const int cell : buried_) {
+      const auto q = static_cast<std::size_t>(cell);
+      SurfaceCells& sc = surfaces_[static_cast<std::size_t>(owner_[q])];
+      const auto k = static_cast<std::size_t>(owner_cell_[q]);
+      if (sc.tested[k] && sc.kept[k]) cut_with_neighbours(owner_[q], k, "the part itself, standing on it");
     }
   }
 
+  // The surface's height over owned cell 'q'.
+  double cell_height(std::size_t q) const {
+    return surfaces_[static_cast<std::size_t>(owner_[q])].height[static_cast<std::size_t>(owner_cell_[q])];
+  }
+
+  // True when a layer sliced at 'slice_z' lies in the stack under owned cell 'q', where the
+  // stack takes its place if the surface is kept there.
+  bool in_stack(std::size_t q, double slice_z, double thickness) const {
+    const double surface_z = cell_height(q);
+    return slice_z + thickness >= surface_z && slice_z <= surface_z + 1e-9;
+  }
+
   bool run() {
-    std::fill(all_.heights().begin(), all_.heights().end(), kNoMaterial);
-    std::fill(planar_.heights().begin(), planar_.heights().end(), kNoMaterial);
+    // After the first pass a point's answer can only change where material near it did: where
+    // a stack was cut since the pass before (see check_shell).
+    if (passes_++ > 0) {
+      changed_ = cut_in_pass_;
+      counts_valid_ = false;
+    }
+    std::fill(cut_in_pass_.begin(), cut_in_pass_.end(), 0);
+    all_.clear();
+    planar_.clear();
     bool changed = false;
     std::size_t next = 0;
-    const double thickness = options_.shells * options_.shell_height_mm;
     for (std::size_t j = 0; j < layers_.size() && next < events_.size(); ++j) {
-      add_planar_layer(j, thickness);
+      add_planar_layer(j);
       while (next < events_.size() && events_[next].layer == static_cast<int>(j)) changed |= check_shell(events_[next++]);
     }
     return changed;
@@ -143,22 +190,23 @@ class ReachabilityWalk {
 
  private:
   // The planar paths of layer 'j': its slice, except where a kept stack has taken its place.
-  void add_planar_layer(std::size_t j, double thickness) {
-    const Layer& layer = layers_[j];
-    const auto top = static_cast<float>(layer.top_z_mm);
-    for (const CellRun& run : rasters_[j]) {
-      for (int x = run.x0; x <= run.x1; ++x) {
-        const std::size_t q = grid_.index(x, run.y);
-        const int o = owner_[q];
-        if (o >= 0) {
-          const SurfaceCells& sc = surfaces_[static_cast<std::size_t>(o)];
-          const auto k = static_cast<std::size_t>(owner_cell_[q]);
-          const double surface_z = sc.height[k];
-          if (sc.kept[k] && layer.slice_z_mm + thickness >= surface_z && layer.slice_z_mm <= surface_z + 1e-9) continue;
-        }
-        all_.heights()[q] = std::max(all_.heights()[q], top);
-        planar_.heights()[q] = std::max(planar_.heights()[q], top);
+  void add_planar_layer(std::size_t j) {
+    const auto top = static_cast<float>(layers_[j].top_z_mm);
+    for (const CellRun& run : free_runs_[j]) {
+      float* all = &all_.heights()[grid_.index(run.x0, run.y)];
+      float* planar = &planar_.heights()[grid_.index(run.x0, run.y)];
+      for (int i = 0; i <= run.x1 - run.x0; ++i) {
+        all[i] = std::max(all[i], top);
+        planar[i] = std::max(planar[i], top);
       }
+      all_.note_raised(run.y, run.x0, run.x1, top);
+    }
+    for (int cell : owned_cells_[j]) {
+      const auto q = static_cast<std::size_t>(cell);
+      // Only cells in a stack are listed here (the others print planar in every pass).
+      if (surfaces_[static_cast<std::size_t>(owner_[q])].kept[static_cast<std::size_t>(owner_cell_[q])]) continue;
+      all_.raise(q, top);
+      planar_.heights()[q] = std::max(planar_.heights()[q], top);
     }
   }
 
@@ -167,31 +215,57 @@ class ReachabilityWalk {
   bool check_shell(const ShellEvent& e) {
     SurfaceCells& sc = surfaces_[static_cast<std::size_t>(e.surface)];
     const float depth = static_cast<float>(e.shell * options_.shell_height_mm);
+    changed_top_ = false;
     std::vector<int> points, local;
     std::vector<float> tips;
+    const bool again = passes_ > 1;
+    if (again && !counts_valid_) {
+      changed_counts_ = MarkedCellCounts(grid_, changed_);
+      counts_valid_ = true;
+    }
+    const float ceiling = ceiling_[static_cast<std::size_t>(e.layer)];
     for (std::size_t k = 0; k < sc.cells.size(); ++k) {
       if (!sc.tested[k] || !sc.kept[k] || (e.shell > 0 && sc.lower_blocked[static_cast<std::size_t>(e.shell)][k]))
         continue;
+      const float tip = sc.height[k] - depth - sc.tip_allowance;
+      // The head comes no lower than the highest material can stand farther out than 'near'.
+      const int near = reach_.cells_within(ceiling - tip);
+      if (near < 0) continue;
+      // It passed in the pass before, and nothing near it has changed since: it passes again
+      // (material and the head's cells are both known to a cell, hence one more).
+      if (again && changed_counts_.around(sc.cells[k] % grid_.columns, sc.cells[k] / grid_.columns, near + 1) == 0)
+        continue;
       points.push_back(sc.cells[k]);
       local.push_back(static_cast<int>(k));
-      tips.push_back(sc.height[k] - depth - sc.tip_allowance);
+      tips.push_back(tip);
     }
+    if (!points.empty()) test_points(e, sc, depth, points, local, tips);
+    // The shell is printed now (where its surface is kept: a hole of a lower shell still
+    // counts, which errs on the side of more material).
+    for (std::size_t k = 0; k < sc.cells.size(); ++k)
+      if (sc.kept[k]) all_.raise(static_cast<std::size_t>(sc.cells[k]), sc.height[k] - depth);
+    return changed_top_;
+  }
+
+  // The head at 'points' (cells 'local' of 'sc', tips at 'tips') against what is printed
+  // before shell 'e'; cuts or blocks where it meets material.
+  void test_points(const ShellEvent& e, SurfaceCells& sc, float depth, const std::vector<int>& points,
+                   const std::vector<int>& local, std::vector<float>& tips) {
     // Everything printed before, but the surface's own stack: its shells are judged below, as
     // one surface against itself (the shell printed now stands highest of them everywhere).
-    test_.heights() = all_.heights();
+    test_ = all_;
     for (std::size_t k = 0; k < sc.cells.size(); ++k) {
       const auto q = static_cast<std::size_t>(sc.cells[k]);
       if (sc.kept[k] && owner_[q] == e.surface) test_.heights()[q] = planar_.heights()[q];
     }
-    test_.refresh_blocks();
+    test_.refresh_blocks_over(sc.cells);
     std::vector<int> hits(points.size(), -1);
     find_head_hits(test_, wide_head_, points, tips, hits);
     if (e.shell == 0) {
       // The surface against itself: every shell lies at the same depth under it.
-      std::fill(test_.heights().begin(), test_.heights().end(), kNoMaterial);
+      test_.clear();
       for (std::size_t k = 0; k < sc.cells.size(); ++k)
-        if (sc.kept[k]) test_.heights()[static_cast<std::size_t>(sc.cells[k])] = sc.height[k];
-      test_.refresh_blocks();
+        if (sc.kept[k]) test_.raise(static_cast<std::size_t>(sc.cells[k]), sc.height[k]);
       for (std::size_t i = 0; i < tips.size(); ++i) tips[i] += depth;
       // Both are the same smooth surface, known at the cell centres: no widening; it rises by
       // at most its height range and its steepest slope (from cell centre to cell centre, the
@@ -200,8 +274,6 @@ class ReachabilityWalk {
       const float slope = static_cast<float>(std::tan(sc.surface->max_slope_deg * M_PI / 180.0));
       find_head_hits(test_, head_, points, tips, hits, rise, slope, sc.tip_allowance);
     }
-    bool changed = false;
-    const double cell_area = grid_.cell_mm * grid_.cell_mm;
     for (std::size_t i = 0; i < points.size(); ++i) {
       if (hits[i] < 0) continue;
       const auto k = static_cast<std::size_t>(local[i]);
@@ -209,50 +281,68 @@ class ReachabilityWalk {
         sc.lower_blocked[static_cast<std::size_t>(e.shell)][k] = 1;
         continue;
       }
-      changed = true;
-      sc.cut_by_part[head_.head().part_names()[static_cast<std::size_t>(hits[i])]] += cell_area;
+      changed_top_ = true;
       if (sc.first_cut_layer < 0 || e.layer < sc.first_cut_layer) sc.first_cut_layer = e.layer;
-      cut_with_neighbours(e.surface, k);
+      cut_with_neighbours(e.surface, k, head_.head().part_names()[static_cast<std::size_t>(hits[i])]);
     }
-    // The shell is printed now (where its surface is kept: a hole of a lower shell still
-    // counts, which errs on the side of more material).
-    for (std::size_t k = 0; k < sc.cells.size(); ++k) {
-      if (!sc.kept[k]) continue;
-      float& h = all_.heights()[static_cast<std::size_t>(sc.cells[k])];
-      h = std::max(h, sc.height[k] - depth);
-    }
-    return changed;
   }
 
   // Cuts cell 'k' of 'sc' and its neighbours: the tip of a path near the cut may stand anywhere
   // in a kept cell next to it, and the projection's border beyond the tested cells' centres
-  // (never tested itself) must not be left as a sliver that still prints nonplanar.
-  void cut_with_neighbours(int surface, std::size_t k) {
+  // (never tested itself) must not be left as a sliver that still prints nonplanar. The area
+  // it takes out of the projection (its cells whose centre lies in it) goes to 'why'.
+  void cut_with_neighbours(int surface, std::size_t k, const std::string& why) {
     SurfaceCells& sc = surfaces_[static_cast<std::size_t>(surface)];
     const int q = sc.cells[k];
     const int x = q % grid_.columns, y = q / grid_.columns;
-    sc.kept[k] = 0;
+    double& area = sc.cut_by_part[why];
+    const double cell_area = grid_.cell_mm * grid_.cell_mm;
+    const auto cut = [&](std::size_t cell, std::size_t index) {
+      if (!sc.kept[index]) return;
+      sc.kept[index] = 0;
+      mark_cut(cell);
+      if (sc.tested[index]) area += cell_area;
+    };
+    cut(static_cast<std::size_t>(q), k);
     for (int ny = std::max(0, y - 1); ny <= std::min(grid_.rows - 1, y + 1); ++ny)
       for (int nx = std::max(0, x - 1); nx <= std::min(grid_.columns - 1, x + 1); ++nx) {
         const std::size_t n = grid_.index(nx, ny);
-        if (owner_[n] != surface) continue;
-        sc.kept[static_cast<std::size_t>(owner_cell_[n])] = 0;
+        if (owner_[n] == surface) cut(n, static_cast<std::size_t>(owner_cell_[n]));
       }
+  }
+
+  // Material changes at cell 'q' (its stack prints planar now): for this pass and the next.
+  void mark_cut(std::size_t q) {
+    cut_in_pass_[q] = 1;
+    if (!changed_[q]) {
+      changed_[q] = 1;
+      counts_valid_ = false;
+    }
   }
 
   const CellGrid& grid_;
   const std::vector<Layer>& layers_;
   std::vector<SurfaceCells>& surfaces_;
-  const HeadBlocks& head_;       // for the surface against itself
+  const HeadBlocks& head_;       // for the surface against itself, sampled at cell centres
   const HeadBlocks& wide_head_;  // for the surface against other material, known to a cell
   const ReachabilityOptions& options_;
-  std::vector<std::vector<CellRun>> rasters_;
+  std::vector<std::vector<CellRun>> free_runs_;  // per layer: its runs of cells planar in every pass
+  std::vector<std::vector<int>> owned_cells_;    // per layer: its cells in some surface's stack
+  std::vector<int> buried_;  // owned cells with a layer slice just above the surface, in layer order
   MaterialHeights all_;     // everything printed so far
   MaterialHeights planar_;  // the planar layers alone
   MaterialHeights test_;    // what one shell is tested against
   std::vector<int> owner_;       // the surface (index) whose stack takes a cell, -1: none
   std::vector<int> owner_cell_;  // and the cell's index within that surface
   std::vector<ShellEvent> events_;
+  const HeadReach reach_;          // of the wider head, which is nowhere higher
+  std::vector<float> ceiling_;     // per layer: the highest material may stand while it prints
+  int passes_ = 0;
+  std::vector<char> cut_in_pass_;  // cells cut in this pass
+  std::vector<char> changed_;      // cells cut in this pass or the one before
+  MarkedCellCounts changed_counts_{CellGrid{}, {}};
+  bool counts_valid_ = false;
+  bool changed_top_ = false;       // the shell being checked lost top-shell cells
 };
 
 SurfaceCells surface_cells(const TriangleMesh& mesh, const CellGrid& grid, NonplanarSurface& s,
@@ -327,7 +417,9 @@ ReachabilityResult check_reachability(const TriangleMesh& mesh, const std::vecto
     cells.push_back(surface_cells(mesh, grid, s, layers, options.shells));
   }
   if (cells.empty()) return result;
-  const HeadBlocks blocks(head);
+  // The surface against itself: head and surface both at cell centres.
+  const HeadUnderside centred = head.at_centres();
+  const HeadBlocks blocks(centred);
   const HeadUnderside wide = head.widened_by_one_cell();
   const HeadBlocks wide_blocks(wide);
   ReachabilityWalk walk(grid, layers, slices, cells, blocks, wide_blocks, options);
