@@ -114,15 +114,18 @@ std::vector<IslandPaths> build_island_paths(const Layer& layer,
     if (!area.empty()) {
       ExPolygons bottom = intersection_ex(surfaces.bottom, area);
       if (overhangs) {
-        // Bridges take the bottom over their piece (reaching onto its anchors by a line).
+        // Bridges take the bottom over their piece, reaching onto its anchors by a line and under
+        // the innermost wall up to its centre line: they are laid first, and the walls along
+        // their free sides then lean on their edge lines instead of hanging in the air.
+        const ExPolygons reach = offset_ex(area, spacing);
         for (const Bridge& bridge : overhangs->bridges) {
           if (bottom.empty()) break;
-          const ExPolygons over = intersection_ex(bottom, offset_ex({bridge.area}, scaled(width_mm)));
-          if (over.empty()) continue;
+          const ExPolygons piece = offset_ex({bridge.area}, scaled(width_mm));
+          if (intersection_ex(bottom, piece).empty()) continue;
           FillOptions across = solid;
           across.angle_deg = bridge.angle_deg;
-          add_fill(over, ExtrusionRole::BridgeInfill, across, width_mm, paths.fills);
-          bottom = diff_ex(bottom, over);
+          add_fill(intersection_ex(reach, piece), ExtrusionRole::BridgeInfill, across, width_mm, paths.bridges);
+          bottom = diff_ex(bottom, piece);
         }
       }
       add_fill(bottom, ExtrusionRole::BottomSolidInfill, solid, width_mm, paths.fills);
@@ -199,8 +202,10 @@ LayerToolpaths order_layer(const Layer& layer, std::vector<PlanarPath> skirt_and
     }
     done[next] = true;
     IslandPaths& island = islands[next];
-    // Loops keep their depth order; among loops of one depth the nearest goes first.
-    std::vector<PlanarPath> ordered;
+    // Bridges first (the walls beside them lean on them); loops keep their depth order, and
+    // among loops of one depth the nearest goes first.
+    order_nearest(island.bridges, position, options.seam);
+    std::vector<PlanarPath> ordered = island.bridges;
     for (std::vector<PlanarPath>& group : island.perimeters) {
       order_nearest(group, position, options.seam);
       for (const PlanarPath& wall : group) {

@@ -86,7 +86,8 @@ class BeadReplay {
 
   void judge_wall(const Vec3& p, double height, double radius, Worst& drop) const {
     double highest = 0.0;  // the bed
-    for_cells_near(p, radius, [&](std::size_t cell) { highest = std::max(highest, static_cast<double>(top_[cell])); });
+    // Half a cell wider: a bead overlapping its neighbour by less than a cell still touches it.
+    for_cells_near(p, radius + 0.5 * frame_.cell_mm, [&](std::size_t cell) { highest = std::max(highest, static_cast<double>(top_[cell])); });
     const double fall = p.z() - highest;
     if (fall > o_.max_drop_layers * o_.layer_height_mm + o_.tolerance_mm && p.z() > height + o_.tolerance_mm)
       worse(drop, p, fall, true);

@@ -19,7 +19,7 @@ struct BeadSupportOptions {
   double z_distance_mm = 0.2;   // the air support must leave under and over the part
   double xy_distance_mm = 0.6;  // the air between support and part beads beside each other
   double tolerance_mm = 0.05;   // rounding of the G-code and the grid
-  double cell_mm = 0.1;
+  double cell_mm = 0.05;  // fine enough to see beads 0.04 mm into each other (spacing < width)
   double sample_step_mm = 0.2;
 };
 

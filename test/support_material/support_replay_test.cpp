@@ -57,9 +57,10 @@ std::string notes_of(const SliceResult& r) {
 }
 
 // Every wall rests on material or support, support keeps its gaps, the cone meets nothing.
-void expect_fully_supported(const Printed& p, const PrintConfig& config) {
+// 'needs_support': the part overhangs more than the threshold, so support must be printed.
+void expect_fully_supported(const Printed& p, const PrintConfig& config, bool needs_support = true) {
   EXPECT_GT(p.beads.wall_samples, 100u);
-  EXPECT_GT(p.beads.support_samples, 0u) << "no support printed";
+  if (needs_support) EXPECT_GT(p.beads.support_samples, 0u) << "no support printed";
   EXPECT_TRUE(p.beads.unsupported_walls.empty())
       << p.beads.unsupported_walls.size() << " wall moves over air, first:" << first_faults(p.beads.unsupported_walls);
   EXPECT_TRUE(p.beads.z_gap_faults.empty())
@@ -95,6 +96,20 @@ TEST(SupportEverywhere, HoldsEveryWallOfTheSphere) {
 TEST(SupportEverywhere, HoldsASeventyDegreeWall) {
   const PrintConfig c = config_with("everywhere");
   expect_fully_supported(print(models::make_leaning_block(6.0, 6.0, 5.0, 70.0), c), c);
+}
+
+TEST(SupportEverywhere, LeavesAFortyFiveDegreeWallToHoldItself) {
+  const PrintConfig c = config_with("everywhere");
+  const Printed p = print(models::make_leaning_block(6.0, 6.0, 5.0, 45.0), c);
+  expect_fully_supported(p, c, false);
+  EXPECT_EQ(p.beads.support_samples, 0u) << "a 45 degree wall is within the 50 degree threshold";
+}
+
+TEST(SupportEverywhere, HoldsEveryWallOfADeckBridgingTwoPillars) {
+  // The deck's walls along the gap lie on the bridge infill of the layer below, not on support.
+  const PrintConfig c = config_with("everywhere");
+  const Printed p = print(models::make_bridge_on_pillars(3.0, 6.0, 4.0, 8.0, 1.2), c);
+  expect_fully_supported(p, c, false);
 }
 
 TEST(SupportEverywhere, TheGapChecksCatchSupportLaidAgainstThePart) {

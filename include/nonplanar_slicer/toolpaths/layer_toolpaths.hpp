@@ -50,6 +50,7 @@ struct IslandPaths {
   // Loops grouped by depth, the groups in print order (inner to outer, or outer first).
   std::vector<std::vector<PlanarPath>> perimeters;
   std::vector<PlanarPath> fills;       // gap fill and infill, ordered later by proximity
+  std::vector<PlanarPath> bridges;     // bridge infill, printed before the walls
   std::vector<PlanarPath> ironing;     // printed after everything else of the layer
   Point anchor;                        // a point of the island, for ordering islands
   // Where walls hang over air (the layer's overhangs grown by half a line): their pieces there
