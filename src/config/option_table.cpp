@@ -108,6 +108,7 @@ std::vector<OptionSpec> build_option_table() {
       NPS_OPTION(support_interface_speed_mm_s, 1.0, 1000.0),
       NPS_OPTION(bridge_flow_ratio, 0.1, 3.0),
       NPS_OPTION(bridge_speed_mm_s, 1.0, 1000.0),
+      NPS_OPTION(bridge_max_length_mm, 0.0, 1000.0),
       NPS_OPTION(overhang_speed_mm_s, 1.0, 1000.0),
       // Placement of the part
       NPS_OPTION(scale, 0.001, 1000.0),

@@ -27,6 +27,17 @@ int home_layer_of(const std::vector<Layer>& layers, double z_mm) {
   return home;
 }
 
+// The surface's highest point under a bead of half width 'radius' at 'p' (its centre and four
+// points on its edge): on a slope the bead's edge lies over higher ground than its centre, and
+// the z gap is kept to that.
+double highest_under_bead(const SurfaceHeightField& surface, const Vec3& p, double radius) {
+  double highest = p.z();
+  const Vec2 c = p.head<2>();
+  for (const Vec2& d : {Vec2(radius, 0.0), Vec2(-radius, 0.0), Vec2(0.0, radius), Vec2(0.0, -radius)})
+    highest = std::max(highest, surface.height_at(c + d));
+  return highest;
+}
+
 }  // namespace
 
 PartSupport plan_part_support(const PrintConfig& c, const TriangleMesh& mesh, const std::vector<Layer>& layers,
@@ -35,6 +46,7 @@ PartSupport plan_part_support(const PrintConfig& c, const TriangleMesh& mesh, co
   OverhangOptions overhang;
   overhang.threshold_deg = c.support_threshold_deg;
   overhang.extrusion_width_mm = c.extrusion_width_mm;
+  overhang.bridge_max_length_mm = c.bridge_max_length_mm;
   support.overhangs = find_overhangs(slices, layers, overhang);
   support.summary = summarize_overhangs(support.overhangs);
   support.areas.assign(layers.size(), LayerSupport());
@@ -138,7 +150,7 @@ std::vector<LayerToolpaths> deferred_support_toolpaths(const DeferredSupport& de
         // Where the gap above the surface starts inside this layer, the column starts here:
         // its bead lies z gap above the surface instead of in the air of the layer's bottom.
         if (contains(deferred.surface_area, scaled_point(p.x(), p.y()))) {
-          const double first = p.z() + c.support_z_distance_mm + layer.height_mm();
+          const double first = highest_under_bead(surface, p, 0.5 * path.width_mm) + c.support_z_distance_mm + layer.height_mm();
           if (first > layer.bottom_z_mm + 1e-6) z = std::min(z, first);
         }
         extrusion.points.emplace_back(p.x(), p.y(), z);

@@ -3,6 +3,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "nonplanar_slicer/geometry/polygon_ops.hpp"
@@ -42,7 +43,7 @@ Bridge best_bridge(const ExPolygon& piece, const ExPolygons& anchors, coord_t sp
   best.area = piece;
   const ExPolygons reach = union_ex(ExPolygons{piece}, anchors);
   for (double angle = 0.0; angle < 180.0 - 1e-9; angle += kAngleStepDeg) {
-    double anchored = 0.0, total = 0.0;
+    double anchored = 0.0, total = 0.0, span = 0.0;
     for (const Polyline& line : intersection_pl(lines_across(piece, angle, spacing), reach)) {
       if (line.size() < 2) continue;
       // Only the part over air counts; a line that starts and ends on an anchor carries it.
@@ -50,12 +51,16 @@ Bridge best_bridge(const ExPolygon& piece, const ExPolygons& anchors, coord_t sp
       for (const Polyline& air : intersection_pl({line}, {piece})) length += length_mm(air, false);
       if (length <= 0.0) continue;
       total += length;
-      if (contains(anchors, line.front()) && contains(anchors, line.back())) anchored += length;
+      if (contains(anchors, line.front()) && contains(anchors, line.back())) {
+        anchored += length;
+        span = std::max(span, length);
+      }
     }
     const double share = total > 0.0 ? anchored / total : 0.0;
     if (share > best.anchored_fraction + 1e-9) {
       best.anchored_fraction = share;
       best.angle_deg = angle;
+      best.span_mm = span;
     }
   }
   return best;
@@ -80,7 +85,8 @@ LayerOverhangs overhangs_of_layer(const ExPolygons& slice, const ExPolygons& bel
     const ExPolygons anchors = intersection_ex(offset_ex({piece}, reach + width), below);
     Bridge bridge;
     if (anchors.size() >= 2) bridge = best_bridge(piece, offset_ex(anchors, reach + width / 2), width);
-    if (bridge.anchored_fraction >= kBridgeAnchoredShare) {
+    const bool too_long = o.bridge_max_length_mm > 0.0 && bridge.span_mm > o.bridge_max_length_mm;
+    if (bridge.anchored_fraction >= kBridgeAnchoredShare && !too_long) {
       out.bridges.push_back(std::move(bridge));
     } else {
       out.unsupported.push_back(piece);

@@ -285,6 +285,24 @@ TriangleMesh make_dome_under_roof(double sphere_radius, double size, double base
   return build_shells(soup, "dome under roof");
 }
 
+TriangleMesh make_dome_under_bridge(double sphere_radius, double size, double base_height, int grid, double gap,
+                                    double clearance, double deck_thickness) {
+  const double half = 0.5 * size;
+  const double cap_top = base_height + sphere_radius - std::sqrt(sphere_radius * sphere_radius - 2.0 * half * half);
+  const double post_side = 5.0;
+  const double deck_bottom = cap_top + clearance;
+  FacetSoup soup;
+  append_moved(soup, make_sphere_cap_block(sphere_radius, size, base_height, grid), Vec3::Zero());
+  // The posts stop inside the deck, so no two shells share a face.
+  for (const double x : {-gap - post_side, size + gap}) {
+    append_moved(soup, make_box(Vec3(post_side, post_side, deck_bottom + 0.5 * deck_thickness)),
+                 Vec3(x, half - 0.5 * post_side, 0.0));
+  }
+  append_moved(soup, make_box(Vec3(size + 2.0 * (gap + post_side), post_side, deck_thickness)),
+               Vec3(-gap - post_side, half - 0.5 * post_side, deck_bottom));
+  return build_shells(soup, "dome under bridge");
+}
+
 TriangleMesh make_shells(const std::vector<std::pair<TriangleMesh, Vec3>>& shells, const std::string& model) {
   FacetSoup soup;
   for (const auto& [mesh, offset] : shells) append_moved(soup, mesh, offset);

@@ -45,6 +45,13 @@ TriangleMesh make_ramp(double angle_deg, double length, double width, double bas
 TriangleMesh make_slope_beside_post(double slope_deg, double size, double base_height, double post_side,
                                     double post_height, double gap);
 
+// A sphere-cap block (as make_sphere_cap_block) between two 5 mm square posts 'gap' beyond its
+// x = 0 and x = size sides, carrying a deck 'deck_thickness' thick across the block whose
+// underside lies 'clearance' above the cap's top: a bridge over the dome. Closed shells that
+// overlap inside (posts and deck), so the slicer unions them.
+TriangleMesh make_dome_under_bridge(double sphere_radius, double size, double base_height, int grid, double gap,
+                                    double clearance, double deck_thickness);
+
 // A sphere-cap block (as make_sphere_cap_block) and, 'gap' beyond its x = size side, a 5 mm
 // square post carrying a roof slab 'roof_thickness' thick whose underside lies 'clearance' above
 // the cap's top and which reaches 'overhang' back over the cap. Two closed shells (post and roof

@@ -14,13 +14,13 @@
 namespace nps {
 namespace {
 
-TEST(SupportOnNonplanarTop, WaitsForTheShellsFollowsTheSurfaceAndHoldsTheRoof) {
-  // A 16 mm sphere-cap block (cap 3.0..4.6 mm) with a roof on a post 3 mm beside it reaching
-  // 6 mm back over the cap, 2 mm above the cap's top: the roof's underside needs support, part of
-  // which stands on the cap's nonplanar top.
-  const double size = 16.0, radius = 40.0, base = 3.0, clearance = 2.0;
-  const TriangleMesh part = models::make_dome_under_roof(radius, size, base, 16, 3.0, 6.0, clearance, 1.6);
-  const PrintConfig c = check::shipped_profile("generic_marlin", {{"support", "everywhere"}, {"skirts", "0"}});
+// Slices 'part': a 'size' wide block under a sphere cap of 'radius' on a 'base' high block,
+// starting 'block_dx' from the part's lowest x, and something 'clearance' above the cap's top
+// that needs support standing on the cap. Checks that support: it waits for the cap's shells, its
+// first layer follows the cap, the gaps hold, the walls above the cap rest on something and the
+// cone meets nothing.
+void expect_support_on_the_cap(const TriangleMesh& part, const PrintConfig& c, double size, double radius, double base,
+                               double clearance, double block_dx) {
   const Slicer slicer(c);
   SliceResult result = slicer.plan(part);
   ASSERT_TRUE(std::any_of(result.surfaces.begin(), result.surfaces.end(),
@@ -30,10 +30,10 @@ TEST(SupportOnNonplanarTop, WaitsForTheShellsFollowsTheSurfaceAndHoldsTheRoof) {
   slicer.write_gcode(result, out);
   const check::MoveList moves = check::read_moves(out.str(), c.extrusion_width_mm);
 
-  // Where the block lies once placed (the part's bounds start at the block's corner).
+  // Where the block lies once placed.
   TriangleMesh placed = part;
   place_part(placed, c);
-  const Vec3 lo = placed.bounds().min;
+  const Vec3 lo = placed.bounds().min + Vec3(block_dx, 0.0, 0.0);
   const double cap_top = base + radius - std::sqrt(radius * radius - 2.0 * 0.25 * size * size);
   const auto over_cap = [&](const Vec3& p) {
     return p.x() > lo.x() + 0.5 && p.x() < lo.x() + size - 0.5 && p.y() > lo.y() + 0.5 && p.y() < lo.y() + size - 0.5;
@@ -50,7 +50,7 @@ TEST(SupportOnNonplanarTop, WaitsForTheShellsFollowsTheSurfaceAndHoldsTheRoof) {
     if (std::abs(m.to.z() - m.from.z()) > 1e-3) ++following;
   }
   EXPECT_EQ(before, 0) << "support on the cap printed before its shells";
-  EXPECT_GT(after, 0) << "no support on the cap under the roof";
+  EXPECT_GT(after, 0) << "no support on the cap";
   EXPECT_GT(following, 0) << "the first support layer on the cap should follow the surface (Z changes along it)";
 
   check::BeadSupportOptions o;
@@ -64,17 +64,46 @@ TEST(SupportOnNonplanarTop, WaitsForTheShellsFollowsTheSurfaceAndHoldsTheRoof) {
                                           << (beads.z_gap_faults.empty() ? "" : beads.z_gap_faults.front().describe());
   EXPECT_TRUE(beads.xy_gap_faults.empty()) << beads.xy_gap_faults.size() << " xy gap faults, first "
                                            << (beads.xy_gap_faults.empty() ? "" : beads.xy_gap_faults.front().describe());
-  // The roof's walls are what the support holds. (Inside the block, the walls around the room
+  // The walls above the cap are what the support holds. (Inside the block, the walls around the room
   // made under the cap's shells stand on sparse infill, with or without support.)
   std::vector<check::BeadFault> roof_on_air;
   for (const check::BeadFault& f : beads.unsupported_walls)
     if (f.at.z() > cap_top + clearance - 0.05) roof_on_air.push_back(f);
-  EXPECT_TRUE(roof_on_air.empty()) << roof_on_air.size() << " roof walls on air, first "
+  EXPECT_TRUE(roof_on_air.empty()) << roof_on_air.size() << " walls above the cap on air, first "
                                    << (roof_on_air.empty() ? "" : roof_on_air.front().describe());
   const check::Replay replay =
       check::replay_moves(moves, check::options_from(c), check::frame_for(moves, Vec2::Zero(), Vec2::Zero(), 0.2));
   EXPECT_TRUE(replay.collisions.empty()) << replay.collisions.size() << " collisions, first: "
                                          << (replay.collisions.empty() ? "" : replay.collisions.front().describe());
+}
+
+TEST(SupportOnNonplanarTop, WaitsForTheShellsFollowsTheSurfaceAndHoldsTheRoof) {
+  // A 16 mm sphere-cap block (cap 3.0..4.6 mm) with a roof on a post 3 mm beside it reaching
+  // 6 mm back over the cap, 2 mm above the cap's top: the roof's underside needs support, part of
+  // which stands on the cap's nonplanar top.
+  const double size = 16.0, radius = 40.0, base = 3.0, clearance = 2.0;
+  const TriangleMesh part = models::make_dome_under_roof(radius, size, base, 16, 3.0, 6.0, clearance, 1.6);
+  const PrintConfig c = check::shipped_profile("generic_marlin", {{"support", "everywhere"}, {"skirts", "0"}});
+  expect_support_on_the_cap(part, c, size, radius, base, clearance, 0.0);
+}
+
+TEST(SupportOnNonplanarTop, HoldsABridgeOverTheDomeTooLongToBridge) {
+  // The same block between two posts 3 mm beside it carrying a deck across it 2 mm above the
+  // cap: a 22 mm bridge, longer than bridge_max_length_mm = 10, so it is supported, and the
+  // support under its middle stands on the cap.
+  const double size = 16.0, radius = 40.0, base = 3.0, clearance = 2.0, gap = 3.0;
+  const TriangleMesh part = models::make_dome_under_bridge(radius, size, base, 16, gap, clearance, 1.6);
+  const PrintConfig c = check::shipped_profile(
+      "generic_marlin", {{"support", "everywhere"}, {"skirts", "0"}, {"bridge_max_length_mm", "10"}});
+  expect_support_on_the_cap(part, c, size, radius, base, clearance, gap + 5.0);
+  // Without the limit the deck is bridged: no support at all.
+  const PrintConfig bridged = check::shipped_profile("generic_marlin", {{"support", "everywhere"}, {"skirts", "0"}});
+  std::ostringstream out;
+  const Slicer slicer(bridged);
+  SliceResult plain = slicer.plan(part);
+  slicer.write_gcode(plain, out);
+  EXPECT_EQ(out.str().find(";TYPE:Support material"), std::string::npos) << "a bridge within any length is not supported";
+  EXPECT_NE(out.str().find(";TYPE:Bridge infill"), std::string::npos);
 }
 
 TEST(SupportBuildplateOnly, KeepsTheColumnsOnTheBedAndNoneOnThePart) {

@@ -156,6 +156,9 @@ struct PrintConfig {
   double support_interface_speed_mm_s = 40.0;
   double bridge_flow_ratio = 1.0;        // of the normal line volume, for bridge infill
   double bridge_speed_mm_s = 25.0;
+  // Bridges whose lines span farther than this over air get support instead (0: no limit, as
+  // PrusaSlicer's "don't support bridges"): a long span sags.
+  double bridge_max_length_mm = 0.0;
   double overhang_speed_mm_s = 15.0;     // walls over air
 
   // Placement of the part

@@ -15,6 +15,8 @@ struct OverhangOptions {
   double extrusion_width_mm = 0.45;
   // Overhang pieces smaller than this are facet noise, not overhangs.
   double min_area_mm2 = 0.05;
+  // A piece whose bridge lines span farther over air than this is supported, not bridged (0: any span).
+  double bridge_max_length_mm = 0.0;
 };
 
 // An overhang piece that rests on material at two or more separate places: lines across it in
@@ -23,6 +25,7 @@ struct Bridge {
   ExPolygon area;
   double angle_deg = 0.0;
   double anchored_fraction = 0.0;  // of the line length in that direction, anchored at both ends
+  double span_mm = 0.0;            // the longest anchored line's length over air
 };
 
 struct LayerOverhangs {
