@@ -45,6 +45,18 @@ def write_cube_stl(path, size_mm):
             f.write(struct.pack("<H", 0))
 
 
+def t_part_mesh():
+    """Returns a T as a shape_msgs/Mesh in metres: a 6 mm column 10 mm tall under a 24 x 24 x 3 mm
+    cap overhanging it on all sides (two closed boxes overlapping by 1 mm)."""
+    corners, triangles = cube(1.0)
+    vertices, faces = [], []
+    for lo, hi in (((9, 9, 0), (15, 15, 11)), ((0, 0, 10), (24, 24, 13))):
+        base = len(vertices)
+        vertices += [Point(*[(l + c * (h - l)) * 1e-3 for c, l, h in zip(corner, lo, hi)]) for corner in corners]
+        faces += [MeshTriangle(vertex_indices=[base + i for i in tri]) for tri in triangles]
+    return Mesh(vertices=vertices, triangles=faces)
+
+
 class SliceServiceTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -169,6 +181,17 @@ class SliceServiceTest(unittest.TestCase):
         # Two parts in one place, or parts beside a mesh_path, are refused.
         self.assert_refused(self.call(parts=[placed, placed]), "overlap", self.cube)
         self.assert_refused(self.call(mesh_path=self.cube, parts=[placed]), "parts")
+
+    def test_support_off_says_what_prints_on_air_and_support_on_supports_it(self):
+        off = self.call(mesh=t_part_mesh(), gcode_path="t_off.gcode")
+        self.assertTrue(off.success, off.message)
+        for words in ("support: ", "mm2 of the part overhang", "starting at layer", "set support: everywhere"):
+            self.assertIn(words, off.message, "support is off and the T's cap prints on air")
+        on = self.call(mesh=t_part_mesh(), gcode_path="t_on.gcode", options_yaml="support: everywhere")
+        self.assertTrue(on.success, on.message)
+        self.assertIn("get support (everywhere)", on.message)
+        with open(on.gcode_path) as f:
+            self.assertIn(";TYPE:Support material", f.read())
 
     def test_bad_requests_fail_with_a_message_and_the_node_keeps_serving(self):
         missing = os.path.join(self.tmp, "no_such_part.stl")
