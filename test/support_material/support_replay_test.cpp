@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "checker/bead_support.hpp"
 #include "checker/gcode_replay.hpp"
@@ -111,6 +113,44 @@ TEST(SupportEverywhere, HoldsEveryWallOfADeckBridgingTwoPillars) {
   const Printed p = print(models::make_bridge_on_pillars(3.0, 6.0, 4.0, 8.0, 1.2), c);
   expect_fully_supported(p, c, false);
 }
+
+// A family of parts: walls leaning 55 to 80 degrees and Ts of several column, cap and height
+// sizes. Each, with support everywhere, has every wall held, keeps the gaps and meets no cone;
+// with support off the same replay finds walls on air on the Ts and on walls stepping out more
+// than a bead per 0.2 mm layer (beyond about 67 degrees; 55 to 65 degree walls still overlap the bead
+// below, though the 50 degree threshold supports them).
+struct OverhangCase {
+  std::string name;
+  TriangleMesh mesh;
+  bool on_air_without_support;
+};
+
+std::vector<OverhangCase> overhang_family() {
+  std::vector<OverhangCase> cases;
+  for (const double lean : {55.0, 60.0, 65.0, 75.0, 80.0})
+    cases.push_back({"leaning_" + std::to_string(static_cast<int>(lean)), models::make_leaning_block(5.0, 5.0, 3.0, lean),
+                     lean > 70.0});
+  const double sizes[][4] = {{3.0, 2.0, 9.0, 1.2}, {5.0, 3.5, 10.0, 1.0}, {2.5, 5.0, 7.0, 2.0}, {6.0, 1.0, 14.0, 1.4}};
+  for (const auto& t : sizes)
+    cases.push_back({"t_" + std::to_string(static_cast<int>(t[0] * 10)) + "_" + std::to_string(static_cast<int>(t[2])),
+                     models::make_t_part(t[0], t[1], t[2], t[3]), true});
+  return cases;
+}
+
+class SupportFamily : public ::testing::TestWithParam<std::size_t> {};
+
+TEST_P(SupportFamily, EverywhereHoldsEveryWallAndOffLeavesSomeOnAir) {
+  static const std::vector<OverhangCase> cases = overhang_family();
+  const OverhangCase& part = cases[GetParam()];
+  SCOPED_TRACE(part.name);
+  const PrintConfig on = config_with("everywhere");
+  expect_fully_supported(print(part.mesh, on), on);
+  const Printed off = print(part.mesh, config_with("off"));
+  EXPECT_EQ(off.beads.unsupported_walls.empty(), !part.on_air_without_support)
+      << off.beads.unsupported_walls.size() << " walls on air without support" << first_faults(off.beads.unsupported_walls);
+}
+
+INSTANTIATE_TEST_SUITE_P(LeaningWallsAndTs, SupportFamily, ::testing::Range<std::size_t>(0, 9));
 
 TEST(SupportEverywhere, TheGapChecksCatchSupportLaidAgainstThePart) {
   // Support printed with no gaps, judged against the default gaps: the checks must say so.
