@@ -30,13 +30,22 @@ std::vector<LayerSurfaces> classify_surfaces(const std::vector<ExPolygons>& slic
   // Tops and bottoms of the whole slice, before the perimeters take their share: on a shallow
   // slope each layer's top is a strip mostly under the walls, but the shells it asks for in
   // the layers below reach into their fill areas.
-  std::vector<ExPolygons> raw_top(n), raw_bottom(n), top(n), bottom(n);
+  std::vector<ExPolygons> raw_top(n), raw_bottom(n), top(n), bottom(n), under_walls(n);
   tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
     const ExPolygons above = i + 1 < n ? slices[i + 1] : ExPolygons{};
     const ExPolygons below = i > 0 ? slices[i - 1] : ExPolygons{};
     if (options.top_solid_layers > 0) {
       raw_top[i] = diff_ex(slices[i], above);
-      if (i < covered.size() && !covered[i].empty()) raw_top[i] = diff_ex(raw_top[i], covered[i]);
+      if (i < covered.size() && !covered[i].empty()) {
+        raw_top[i] = diff_ex(raw_top[i], covered[i]);
+        // Under a stack the layers step up without tops, so the walls of the layer above stand
+        // on this layer's fill where the step is wider than the walls: that fill is solid. Not
+        // only inside 'covered': the walls beside a surface's clipped parts step up with it.
+        if (i + 1 < n) {
+          const ExPolygons walls_above = diff_ex(slices[i + 1], fill_areas[i + 1]);
+          under_walls[i] = drop_slivers(intersection_ex(walls_above, fill_areas[i]));
+        }
+      }
       top[i] = drop_slivers(intersection_ex(raw_top[i], fill_areas[i]));
     }
     if (options.bottom_solid_layers > 0) {
@@ -63,6 +72,7 @@ std::vector<LayerSurfaces> classify_surfaces(const std::vector<ExPolygons>& slic
       shells.insert(shells.end(), b.begin(), b.end());
     }
     const ExPolygons skins = union_ex(s.top, s.bottom);
+    shells.insert(shells.end(), under_walls[i].begin(), under_walls[i].end());
     if (!shells.empty()) {
       s.internal_solid = drop_slivers(diff_ex(intersection_ex(union_ex(shells), fill_areas[i]), skins));
     }

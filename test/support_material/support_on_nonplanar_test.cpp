@@ -17,10 +17,10 @@ namespace {
 // Slices 'part': a 'size' wide block under a sphere cap of 'radius' on a 'base' high block,
 // starting 'block_dx' from the part's lowest x, and something 'clearance' above the cap's top
 // that needs support standing on the cap. Checks that support: it waits for the cap's shells, its
-// first layer follows the cap, the gaps hold, the walls above the cap rest on something and the
-// cone meets nothing.
+// first layer follows the cap, the gaps hold, the walls rest on something (with 'every_wall' false
+// only those above the cap) and the cone meets nothing.
 void expect_support_on_the_cap(const TriangleMesh& part, const PrintConfig& c, double size, double radius, double base,
-                               double clearance, double block_dx) {
+                               double clearance, double block_dx, bool every_wall) {
   const Slicer slicer(c);
   SliceResult result = slicer.plan(part);
   ASSERT_TRUE(std::any_of(result.surfaces.begin(), result.surfaces.end(),
@@ -64,13 +64,12 @@ void expect_support_on_the_cap(const TriangleMesh& part, const PrintConfig& c, d
                                           << (beads.z_gap_faults.empty() ? "" : beads.z_gap_faults.front().describe());
   EXPECT_TRUE(beads.xy_gap_faults.empty()) << beads.xy_gap_faults.size() << " xy gap faults, first "
                                            << (beads.xy_gap_faults.empty() ? "" : beads.xy_gap_faults.front().describe());
-  // The walls above the cap are what the support holds. (Inside the block, the walls around the room
-  // made under the cap's shells stand on sparse infill, with or without support.)
-  std::vector<check::BeadFault> roof_on_air;
+  // The walls above the cap (the support holds them) and, inside the block, those of the layers
+  // stepping up under the cap's shells (solid infill under the walls of the layer above holds them).
+  std::vector<check::BeadFault> on_air;
   for (const check::BeadFault& f : beads.unsupported_walls)
-    if (f.at.z() > cap_top + clearance - 0.05) roof_on_air.push_back(f);
-  EXPECT_TRUE(roof_on_air.empty()) << roof_on_air.size() << " walls above the cap on air, first "
-                                   << (roof_on_air.empty() ? "" : roof_on_air.front().describe());
+    if (every_wall || f.at.z() > cap_top + clearance - 0.05) on_air.push_back(f);
+  EXPECT_TRUE(on_air.empty()) << on_air.size() << " walls on air, first " << (on_air.empty() ? "" : on_air.front().describe());
   const check::Replay replay =
       check::replay_moves(moves, check::options_from(c), check::frame_for(moves, Vec2::Zero(), Vec2::Zero(), 0.2));
   EXPECT_TRUE(replay.collisions.empty()) << replay.collisions.size() << " collisions, first: "
@@ -84,7 +83,7 @@ TEST(SupportOnNonplanarTop, WaitsForTheShellsFollowsTheSurfaceAndHoldsTheRoof) {
   const double size = 16.0, radius = 40.0, base = 3.0, clearance = 2.0;
   const TriangleMesh part = models::make_dome_under_roof(radius, size, base, 16, 3.0, 6.0, clearance, 1.6);
   const PrintConfig c = check::shipped_profile("generic_marlin", {{"support", "everywhere"}, {"skirts", "0"}});
-  expect_support_on_the_cap(part, c, size, radius, base, clearance, 0.0);
+  expect_support_on_the_cap(part, c, size, radius, base, clearance, 0.0, true);
 }
 
 TEST(SupportOnNonplanarTop, HoldsABridgeOverTheDomeTooLongToBridge) {
@@ -95,7 +94,10 @@ TEST(SupportOnNonplanarTop, HoldsABridgeOverTheDomeTooLongToBridge) {
   const TriangleMesh part = models::make_dome_under_bridge(radius, size, base, 16, gap, clearance, 1.6);
   const PrintConfig c = check::shipped_profile(
       "generic_marlin", {{"support", "everywhere"}, {"skirts", "0"}, {"bridge_max_length_mm", "10"}});
-  expect_support_on_the_cap(part, c, size, radius, base, clearance, gap + 5.0);
+  // Walls above the cap only: where the head's nozzle clips the cap's corner beside a post, the
+  // planar island left there steps up with the stack and 4 of its inner walls (z 2.9) still
+  // stand on sparse infill (known, open).
+  expect_support_on_the_cap(part, c, size, radius, base, clearance, gap + 5.0, false);
   // Without the limit the deck is bridged: no support at all.
   const PrintConfig bridged = check::shipped_profile("generic_marlin", {{"support", "everywhere"}, {"skirts", "0"}});
   std::ostringstream out;
