@@ -188,7 +188,8 @@ if(CATKIN_ENABLE_TESTING OR NOT DEFINED CATKIN_ENABLE_TESTING)
   target_link_libraries(nps_sliced_part PUBLIC nps_check nps_core nps_test_support)
   add_executable(test_checker ${CMAKE_CURRENT_SOURCE_DIR}/test/reachability/checker_can_fail_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test/reachability/generated_parts_test.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/test/reachability/thesis_models_replay_test.cpp)
+    ${CMAKE_CURRENT_SOURCE_DIR}/test/reachability/thesis_models_replay_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/test/reachability/surface_finish_test.cpp)
   target_link_libraries(test_checker PRIVATE nps_sliced_part GTest::gtest_main)
   list(APPEND NPS_TEST_TARGETS test_checker)
   gtest_discover_tests(test_checker WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)

@@ -113,6 +113,17 @@ std::vector<OptionSpec> build_option_table() {
       NPS_OPTION(collision_voxel_mm, 0.05, 5.0),
       NPS_OPTION(collision_sample_spacing_mm, 0.05, 10.0),
       NPS_OPTION(collision_tip_clearance_mm, 0.0, 5.0),
+      // Top surface finish
+      NPS_TEXT_OPTION(z_contouring),
+      NPS_OPTION(z_contouring_min_z_mm, 0.0, 10000.0),
+      NPS_TEXT_OPTION(z_contouring_top_solid_infill),
+      NPS_TEXT_OPTION(z_contouring_external_perimeter),
+      NPS_TEXT_OPTION(z_contouring_gap_fill),
+      NPS_TEXT_OPTION(z_contouring_perimeter),
+      NPS_TEXT_OPTION(z_contouring_solid_infill),
+      NPS_TEXT_OPTION(surface_flow_correction),
+      NPS_TEXT_OPTION(nozzle_slope_compensation),
+      NPS_OPTION(nozzle_tip_diameter_mm, 0.0, 10.0),
       // Resource limits
       NPS_OPTION(max_facets, 1, 2000000000),
       NPS_OPTION(max_file_size_mb, 1, 1000000),

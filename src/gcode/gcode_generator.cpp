@@ -332,16 +332,29 @@ class GcodeGeneration {
     const double speed = slowed_speed_mm_s(
         first_layer ? config_.first_layer_speed_mm_s : role_speed_mm_s(config_, path.role), speed_factor_,
         config_.min_print_speed_mm_s);
+    const bool beads = path.bead_heights_mm.size() == path.points.size();
+    std::size_t at = 0;  // the point the nozzle stands on
     for (std::size_t i = 1; i < path.points.size(); ++i) {
       const Vec3 from = writer_.position();
       const Vec3 target = GcodeWriter::rounded(path.points[i]);
       if (target == from) continue;
-      // Volume follows the horizontal length: a shell shifted up a slope still fills
-      // width x height per millimetre of XY (see generate_gcode).
-      const double length_xy = (target - from).head<2>().norm();
-      move_to(target, length_xy * filament_per_mm, speed);
+      // The bead under a contoured segment grows or shrinks linearly between its ends; the
+      // line spacing stays the one laid out for 'height', so the volume scales with the bead.
+      const double bead = beads ? 0.5 * (path.bead_heights_mm[at] + path.bead_heights_mm[i]) : height;
+      move_to(target, filled_length_mm(from, target) * filament_per_mm * bead / height, speed);
       printed_.add_extrusion(from, target, 0.5 * path.width_mm);
+      at = i;
     }
+  }
+
+  // The length whose width x height cross-section a segment fills. A line of a nonplanar
+  // shell or a contoured top owns a strip of the line spacing in XY and the bead's vertical
+  // height: the surface's real 3D spacing of neighbouring lines times the shell's thickness
+  // normal to it come to that same volume, whatever the curvature (thesis 4.4.2), so the
+  // horizontal length is the one that fills it. surface_flow_correction = false extrudes by the
+  // 3D length, as Slic3r (and the thesis's fork) do, which over-fills every slope along a line.
+  double filled_length_mm(const Vec3& from, const Vec3& to) const {
+    return config_.surface_flow_correction ? (to - from).head<2>().norm() : (to - from).norm();
   }
 
   // Every option, so a G-code file tells how it was made.

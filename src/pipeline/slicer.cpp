@@ -19,6 +19,7 @@
 #include "nonplanar_slicer/nonplanar/make_room.hpp"
 #include "nonplanar_slicer/nonplanar/reachability.hpp"
 #include "nonplanar_slicer/nonplanar/shell_toolpaths.hpp"
+#include "nonplanar_slicer/nonplanar/z_contouring.hpp"
 #include "nonplanar_slicer/pipeline/head_review.hpp"
 #include "nonplanar_slicer/slicing/classify_surfaces.hpp"
 #include "nonplanar_slicer/toolpaths/ironing.hpp"
@@ -131,6 +132,38 @@ RoomPlan plan_nonplanar(const PrintConfig& c, const TriangleMesh& mesh, const He
   return room;
 }
 
+// Z contouring of the top layers and the nozzle's lift on slopes (issue 15). The head that
+// judged the nonplanar shells judges the contoured points too; slicing planar, the same head is
+// made for them alone (and the G-code's travels stay as they were).
+void finish_tops(const PrintConfig& c, const TriangleMesh& mesh, const PrinterModel* printer, SliceResult& result) {
+  if (c.z_contouring) {
+    ZContouringOptions options;
+    options.min_z_mm = c.z_contouring_min_z_mm;
+    options.top_solid_infill = c.z_contouring_top_solid_infill;
+    options.external_perimeter = c.z_contouring_external_perimeter;
+    options.gap_fill = c.z_contouring_gap_fill;
+    options.perimeter = c.z_contouring_perimeter;
+    options.solid_infill = c.z_contouring_solid_infill;
+    std::unique_ptr<HeadUnderside> own_head;
+    const HeadUnderside* head = result.head.get();
+    if (!head) {
+      own_head = make_head_underside(c, printer, result.part_bounds);
+      head = own_head.get();
+    }
+    const ZContouringReport report =
+        contour_top_paths(mesh, result.layers, result.slices, head, options, result.toolpaths);
+    if (report.points_blocked > 0) {
+      result.notes.push_back("z_contouring: " + std::to_string(report.points_blocked) + " of " +
+                             std::to_string(report.points_moved + report.points_blocked) +
+                             " points stay planar where the printhead would hit what was printed before");
+    }
+  }
+  if (c.nozzle_slope_compensation) {
+    const double tip = c.nozzle_tip_diameter_mm > 0.0 ? c.nozzle_tip_diameter_mm : 2.0 * c.nozzle_diameter_mm;
+    compensate_nozzle_slope(result.toolpaths, tip);
+  }
+}
+
 }  // namespace
 
 BedFit check_bed_fit(const BoundingBox3& b, const PrintConfig& config) {
@@ -166,7 +199,7 @@ std::string printhead_urdf_path(const PrintConfig& config, const std::string& pa
 
 Slicer::Slicer(PrintConfig config, const std::string& package_dir) : config_(std::move(config)) {
   validate(config_);
-  if (config_.nonplanar_layers && config_.collision_model != CollisionModel::Cone) {
+  if ((config_.nonplanar_layers || config_.z_contouring) && config_.collision_model != CollisionModel::Cone) {
     printer_ = std::make_shared<PrinterModel>(
         PrinterModel::from_urdf_file(printhead_urdf_path(config_, package_dir), package_dir));
   }
@@ -305,6 +338,8 @@ SliceResult Slicer::plan_once(const TriangleMesh& mesh, const ProgressCallback& 
       layer_paths.insert(layer_paths.end(), std::make_move_iterator(paths.begin()), std::make_move_iterator(paths.end()));
     }
   }
+
+  finish_tops(c, mesh, printer_.get(), result);
 
   // Contours too small for one line leave only the skirt: as empty a print as no contour at all.
   const bool prints_part = std::any_of(result.toolpaths.begin(), result.toolpaths.end(), [](const LayerToolpaths& l) {

@@ -112,6 +112,7 @@ void read_command(const std::string& code, int line, ReaderState& s, MoveList& o
     m.from = s.position;
     m.to = to;
     m.extrusion = e - s.e > 1e-9 && (to - s.position).head<2>().norm() > 1e-9;
+    m.filament_mm = e - s.e;
     m.width_mm = s.width;
     m.surface = s.surface;
     m.depth_mm = s.depth;

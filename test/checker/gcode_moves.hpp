@@ -12,6 +12,7 @@ struct Move {
   int line = 0;  // 1-based line of the G-code text
   Vec3 from = Vec3::Zero(), to = Vec3::Zero();
   bool extrusion = false;  // E grows while the head moves in XY
+  double filament_mm = 0.0;  // how far E moved during the move
   double width_mm = 0.0;   // last ;WIDTH: (the default before the first)
   int surface = -1;        // ;NONPLANAR:surface <id>, -1 after ;NONPLANAR:none or before any
   double depth_mm = 0.0;   // ;NONPLANAR:... depth <mm>: 0 is the visible top shell

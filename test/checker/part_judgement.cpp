@@ -116,7 +116,7 @@ Judgement judge(const TriangleMesh& mesh, const std::string& gcode, const CheckO
       j.cell_marks[frame.index(static_cast<int>(at.x()), static_cast<int>(at.y()))] |= kCollisionTip;
   }
   const double min_nz = std::cos(o.surfaces.max_angle_deg * M_PI / 180.0);
-  double kept_sum = 0.0, upward_sum = 0.0;
+  double kept_sum = 0.0, upward_sum = 0.0, upward_path_sum = 0.0;
   std::map<int, std::size_t> by_gcode;
   for (std::size_t c = 0; c < frame.cell_count(); ++c) {
     if (replay.kept_surface[c] >= 0) ++by_gcode[replay.kept_surface[c]];
@@ -126,8 +126,26 @@ Judgement judge(const TriangleMesh& mesh, const std::string& gcode, const CheckO
     if (replay.visible_surface[c] >= 0) add_error(j.kept_top, error, kept_sum);
     if (columns.top_normal_z(c) >= min_nz) add_error(j.upward_top, error, upward_sum);
   }
+  // Every sample of every extrusion that stays visible (nothing ends up more than half a layer
+  // above it) over an upward facet: the nozzle's Z against the model's top there.
+  for (const Move& m : moves.moves) {
+    if (!m.extrusion) continue;
+    const int steps = std::max(1, static_cast<int>(std::ceil((m.to - m.from).head<2>().norm() / o.sample_step_mm)));
+    for (int k = 0; k <= steps; ++k) {
+      const Vec3 p = m.from + (m.to - m.from) * (static_cast<double>(k) / steps);
+      const Vec2 at = (p.head<2>() - frame.origin) / frame.cell_mm;
+      if (at.x() < 0 || at.y() < 0 || at.x() >= frame.nx || at.y() >= frame.ny) continue;
+      const std::size_t c = frame.index(static_cast<int>(at.x()), static_cast<int>(at.y()));
+      if (replay.printed.is_empty(c) || replay.printed.at(c) > p.z() + 0.5 * o.layers.layer_height_mm) continue;
+      if (std::isnan(columns.top(c)) || columns.top_normal_z(c) < min_nz) continue;
+      const double model = probe.top(p.head<2>());
+      if (!std::isnan(model)) add_error(j.upward_path_top, std::abs(p.z() - model), upward_path_sum);
+    }
+  }
   j.kept_top.mean_mm = j.kept_top.cells ? kept_sum / static_cast<double>(j.kept_top.cells) : 0.0;
   j.upward_top.mean_mm = j.upward_top.cells ? upward_sum / static_cast<double>(j.upward_top.cells) : 0.0;
+  j.upward_path_top.mean_mm =
+      j.upward_path_top.cells ? upward_path_sum / static_cast<double>(j.upward_path_top.cells) : 0.0;
   for (const auto& [id, cells] : by_gcode) {
     j.kept_by_gcode_surface.emplace_back(id, static_cast<double>(cells) * frame.cell_area_mm2());
     j.kept_mm2 += static_cast<double>(cells) * frame.cell_area_mm2();
@@ -186,7 +204,8 @@ std::string Judgement::summary(std::size_t max_collisions) const {
       << path_top.max_mm << " mm (" << path_top.cells << " samples, " << path_buried_samples
       << " more inside other shells); height field on kept area mean "
       << kept_top.mean_mm << " max " << kept_top.max_mm << " mm (" << kept_top.cells << " cells), on upward area mean "
-      << upward_top.mean_mm << " max " << upward_top.max_mm << " mm; replay " << replay_s << " s, reachability "
+      << upward_top.mean_mm << " max " << upward_top.max_mm << " mm (nozzle path there mean " << upward_path_top.mean_mm
+      << " max " << upward_path_top.max_mm << " mm); replay " << replay_s << " s, reachability "
       << reachability_s << " s\n";
   for (std::size_t i = 0; i < std::min(max_collisions, collisions.size()); ++i)
     out << "  collision: " << collisions[i].describe() << "\n";

@@ -136,6 +136,27 @@ struct PrintConfig {
   // The tip touches what it prints: material this close to it is no collision.
   double collision_tip_clearance_mm = 0.3;
 
+  // Top surface finish (issue 15). Z contouring: the top-layer paths of the roles below that are
+  // no nonplanar shell move in z, within their layer's slab, onto the model's top above them
+  // wherever the head clears what was printed before; layers starting below
+  // z_contouring_min_z_mm stay flat (the first layer always does).
+  bool z_contouring = false;
+  double z_contouring_min_z_mm = 0.0;
+  bool z_contouring_top_solid_infill = true;
+  bool z_contouring_external_perimeter = true;
+  bool z_contouring_gap_fill = true;
+  // On slopes steeper than about atan(layer height / perimeter ring width) the top of a layer is
+  // mostly its inner perimeters and the solid infill beside them: they are contoured too.
+  bool z_contouring_perimeter = true;
+  bool z_contouring_solid_infill = true;
+  // Paths whose z changes extrude the volume they fill (horizontal length x line spacing x the
+  // vertical height of their bead) instead of their 3D length x the planar cross-section.
+  bool surface_flow_correction = true;
+  // Jin et al. 2017: on a slope along the path the flat tip of the nozzle rides higher by
+  // nozzle_tip_diameter_mm / 2 * sin(slope), so it does not plough through the bead it lays.
+  bool nozzle_slope_compensation = false;
+  double nozzle_tip_diameter_mm = 0.0;  // the flat of the tip; 0: 2 x nozzle_diameter_mm
+
   // Placement of the part
   double scale = 1.0;
   std::array<double, 3> rotation_deg = {0.0, 0.0, 0.0};  // about X, then Y, then Z

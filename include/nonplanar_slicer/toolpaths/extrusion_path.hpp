@@ -39,6 +39,11 @@ struct ExtrusionPath {
   double surface_depth_mm = 0.0;
   // For a nonplanar shell: the id of its surface (-1 for planar paths).
   int surface_id = -1;
+  // Per point, the height of the bead under the nozzle (Z contouring varies it along a path;
+  // the nozzle may ride above it, see nozzle_slope_compensation). Empty: height_mm everywhere.
+  std::vector<double> bead_heights_mm;
+  // Z contouring moved points of this planar path onto the model's top.
+  bool contoured = false;
 };
 
 // Everything printed at one layer, in print order once ordered.

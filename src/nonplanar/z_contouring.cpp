@@ -1,0 +1,303 @@
+// Z contouring of planar top paths onto the model's top, checked against the head, and the
+// nozzle's lift on slopes.
+#include "nonplanar_slicer/nonplanar/z_contouring.hpp"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include "nonplanar_slicer/geometry/polygon_ops.hpp"
+#include "nonplanar_slicer/nonplanar/cell_grid.hpp"
+#include "nonplanar_slicer/nonplanar/head_clearance.hpp"
+
+namespace nps {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// Material beyond the part's bounds does not exist; a margin keeps the border cells honest.
+constexpr double kGridMarginMm = 1.0;
+// A sample that moves less than this is planar (G-code has micrometres).
+constexpr double kMovedMm = 5e-4;
+
+// The upward facets of a mesh in a uniform XY grid: the lowest top above a height at any point.
+class ModelTops {
+ public:
+  explicit ModelTops(const TriangleMesh& mesh) {
+    const BoundingBox3 b = mesh.bounds();
+    std::vector<std::size_t> up;
+    for (std::size_t f = 0; f < mesh.facet_count(); ++f)
+      if (mesh.facet_normals[f].z() > 1e-9) up.push_back(f);
+    origin_ = b.min.head<2>();
+    const Vec2 size = (b.max - b.min).head<2>();
+    // About two facets per cell on an even mesh.
+    cell_mm_ = std::max(0.25, std::sqrt(std::max(1e-6, size.x() * size.y()) / std::max<std::size_t>(1, up.size())) * 1.5);
+    nx_ = std::max(1, static_cast<int>(std::ceil(size.x() / cell_mm_)));
+    ny_ = std::max(1, static_cast<int>(std::ceil(size.y() / cell_mm_)));
+    std::vector<std::pair<std::size_t, std::uint32_t>> entries;
+    for (std::size_t f : up) {
+      Facet t{mesh.corner(f, 0), mesh.corner(f, 1), mesh.corner(f, 2)};
+      const double area = cross(t.a, t.b, t.c.head<2>());
+      if (std::abs(area) < 1e-12) continue;  // vertical: no top of its own
+      t.inverse_area = 1.0 / area;
+      const auto id = static_cast<std::uint32_t>(facets_.size());
+      facets_.push_back(t);
+      const int x0 = clamp_x(std::min({t.a.x(), t.b.x(), t.c.x()})), x1 = clamp_x(std::max({t.a.x(), t.b.x(), t.c.x()}));
+      const int y0 = clamp_y(std::min({t.a.y(), t.b.y(), t.c.y()})), y1 = clamp_y(std::max({t.a.y(), t.b.y(), t.c.y()}));
+      for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) entries.emplace_back(cell(x, y), id);
+    }
+    std::sort(entries.begin(), entries.end());
+    start_.assign(static_cast<std::size_t>(nx_) * ny_ + 1, 0);
+    for (const auto& e : entries) ++start_[e.first + 1];
+    for (std::size_t k = 1; k < start_.size(); ++k) start_[k] += start_[k - 1];
+    for (const auto& e : entries) ids_.push_back(e.second);
+  }
+
+  // The lowest upward facet over 'xy' at or above 'z_from' (NaN: none).
+  double lowest_above(const Vec2& xy, double z_from) const {
+    const std::size_t k = cell(clamp_x(xy.x()), clamp_y(xy.y()));
+    double best = std::numeric_limits<double>::infinity();
+    for (std::uint32_t e = start_[k]; e < start_[k + 1]; ++e) {
+      const Facet& t = facets_[ids_[e]];
+      const double l0 = cross(t.b, t.c, xy) * t.inverse_area, l1 = cross(t.c, t.a, xy) * t.inverse_area;
+      const double l2 = 1.0 - l0 - l1;
+      if (l0 < -1e-9 || l1 < -1e-9 || l2 < -1e-9) continue;
+      const double z = l0 * t.a.z() + l1 * t.b.z() + l2 * t.c.z();
+      if (z >= z_from && z < best) best = z;
+    }
+    return std::isinf(best) ? kNaN : best;
+  }
+
+ private:
+  struct Facet {
+    Vec3 a, b, c;
+    double inverse_area = 0.0;
+  };
+  static double cross(const Vec3& o, const Vec3& u, const Vec2& v) {
+    return (u.x() - o.x()) * (v.y() - o.y()) - (u.y() - o.y()) * (v.x() - o.x());
+  }
+  int clamp_x(double x) const { return std::clamp(static_cast<int>(std::floor((x - origin_.x()) / cell_mm_)), 0, nx_ - 1); }
+  int clamp_y(double y) const { return std::clamp(static_cast<int>(std::floor((y - origin_.y()) / cell_mm_)), 0, ny_ - 1); }
+  std::size_t cell(int x, int y) const { return static_cast<std::size_t>(y) * nx_ + x; }
+
+  std::vector<Facet> facets_;
+  Vec2 origin_ = Vec2::Zero();
+  double cell_mm_ = 1.0;
+  int nx_ = 1, ny_ = 1;
+  std::vector<std::uint32_t> start_, ids_;
+};
+
+bool contours_role(const ZContouringOptions& o, ExtrusionRole role) {
+  switch (role) {
+    case ExtrusionRole::TopSolidInfill: return o.top_solid_infill;
+    case ExtrusionRole::ExternalPerimeter: return o.external_perimeter;
+    case ExtrusionRole::GapFill: return o.gap_fill;
+    case ExtrusionRole::Perimeter: return o.perimeter;
+    case ExtrusionRole::SolidInfill: return o.solid_infill;
+    default: return false;
+  }
+}
+
+// One path's samples: every sample_step_mm along it, each with the z it would move to.
+struct PathSamples {
+  std::size_t path = 0;
+  std::vector<Vec3> points;  // z: the moved height (the planar one where it stays)
+  std::vector<char> moved;
+  std::size_t moved_count = 0;
+};
+
+PathSamples sample_path(const ExtrusionPath& path, const Layer& layer, double next_cut_mm, const ModelTops& tops,
+                        double step_mm) {
+  PathSamples s;
+  const double low = layer.slice_z_mm;
+  const auto add = [&](const Vec3& p) {
+    const double top = tops.lowest_above(p.head<2>(), low - 1e-6);
+    const bool moves = !std::isnan(top) && top <= next_cut_mm + 1e-9 && std::abs(top - p.z()) > kMovedMm;
+    s.points.emplace_back(p.x(), p.y(), moves ? std::max(top, low) : p.z());
+    s.moved.push_back(moves ? 1 : 0);
+    s.moved_count += moves ? 1 : 0;
+  };
+  add(path.points.front());
+  for (std::size_t i = 1; i < path.points.size(); ++i) {
+    const Vec3& a = path.points[i - 1];
+    const Vec3& b = path.points[i];
+    const int steps = std::max(1, static_cast<int>(std::ceil((b - a).head<2>().norm() / step_mm)));
+    for (int k = 1; k <= steps; ++k) add(a + (b - a) * (static_cast<double>(k) / steps));
+  }
+  return s;
+}
+
+// What was printed so far, as the highest top per cell of the head's grid.
+class PrintedSoFar {
+ public:
+  PrintedSoFar(const CellGrid& grid) : material_(grid) {}
+  MaterialHeights& material() { return material_; }
+  const CellGrid& grid() const { return material_.grid(); }
+
+  int cell_of(const Vec2& xy) const {
+    const CellGrid& g = grid();
+    const int x = std::clamp(static_cast<int>(std::floor((xy.x() - g.origin.x()) / g.cell_mm)), 0, g.columns - 1);
+    const int y = std::clamp(static_cast<int>(std::floor((xy.y() - g.origin.y()) / g.cell_mm)), 0, g.rows - 1);
+    return static_cast<int>(g.index(x, y));
+  }
+  void raise(std::size_t cell, float z) {
+    float& h = material_.heights()[cell];
+    h = std::max(h, z);
+  }
+  void add_slice(const ExPolygons& slice, double z) {
+    for (const CellRun& run : rasterize(grid(), slice))
+      for (int x = run.x0; x <= run.x1; ++x) raise(grid().index(x, run.y), static_cast<float>(z));
+  }
+  // The bead of a path: every cell within half its width of its points (sampled a cell apart).
+  void add_path(const std::vector<Vec3>& points, double width_mm) {
+    const CellGrid& g = grid();
+    const int r = static_cast<int>(std::ceil(0.5 * width_mm / g.cell_mm));
+    const auto add = [&](const Vec3& p) {
+      const int c = cell_of(p.head<2>());
+      const int cx = c % g.columns, cy = c / g.columns;
+      for (int y = std::max(0, cy - r); y <= std::min(g.rows - 1, cy + r); ++y)
+        for (int x = std::max(0, cx - r); x <= std::min(g.columns - 1, cx + r); ++x)
+          raise(g.index(x, y), static_cast<float>(p.z()));
+    };
+    if (points.empty()) return;
+    add(points.front());
+    for (std::size_t i = 1; i < points.size(); ++i) {
+      const Vec3& a = points[i - 1];
+      const Vec3& b = points[i];
+      const int steps = std::max(1, static_cast<int>(std::ceil((b - a).head<2>().norm() / g.cell_mm)));
+      for (int k = 1; k <= steps; ++k) add(a + (b - a) * (static_cast<double>(k) / steps));
+    }
+  }
+
+ private:
+  MaterialHeights material_;
+};
+
+CellGrid grid_over(const TriangleMesh& mesh, double cell_mm) {
+  const BoundingBox3 b = mesh.bounds();
+  CellGrid grid;
+  grid.cell_mm = cell_mm;
+  grid.origin = b.min.head<2>() - Vec2::Constant(kGridMarginMm);
+  const Vec2 size = b.max.head<2>() + Vec2::Constant(kGridMarginMm) - grid.origin;
+  grid.columns = std::max(1, static_cast<int>(std::ceil(size.x() / cell_mm)));
+  grid.rows = std::max(1, static_cast<int>(std::ceil(size.y() / cell_mm)));
+  return grid;
+}
+
+// Samples the head would meet at their moved height go back to the plane.
+std::size_t drop_blocked(std::vector<PathSamples>& layer_samples, PrintedSoFar& printed, const HeadBlocks& head) {
+  std::vector<int> cells;
+  std::vector<float> tips;
+  float lowest_tip = HeadUnderside::kNone;
+  for (const PathSamples& s : layer_samples)
+    for (std::size_t k = 0; k < s.points.size(); ++k) {
+      if (!s.moved[k]) continue;
+      cells.push_back(printed.cell_of(s.points[k].head<2>()));
+      tips.push_back(static_cast<float>(s.points[k].z()));
+      lowest_tip = std::min(lowest_tip, tips.back());
+    }
+  if (cells.empty()) return 0;
+  MaterialHeights& material = printed.material();
+  material.refresh_blocks();
+  // Nothing printed rises above the lowest tip by more than this: head blocks higher are passed.
+  const float rise = std::max(0.0f, material.highest() - lowest_tip);
+  if (material.highest() <= lowest_tip + head.lowest()) return 0;
+  std::vector<int> hits(cells.size(), -1);
+  find_head_hits(material, head, cells, tips, hits, rise);
+  std::size_t blocked = 0, q = 0;
+  for (PathSamples& s : layer_samples)
+    for (std::size_t k = 0; k < s.points.size(); ++k) {
+      if (!s.moved[k]) continue;
+      if (hits[q++] >= 0) {
+        s.moved[k] = 0;
+        --s.moved_count;
+        ++blocked;
+      }
+    }
+  return blocked;
+}
+
+}  // namespace
+
+ZContouringReport contour_top_paths(const TriangleMesh& mesh, const std::vector<Layer>& layers,
+                                    const std::vector<ExPolygons>& slices, const HeadUnderside* head,
+                                    const ZContouringOptions& options, std::vector<LayerToolpaths>& toolpaths) {
+  ZContouringReport report;
+  const ModelTops tops(mesh);
+  std::unique_ptr<PrintedSoFar> printed;
+  std::unique_ptr<HeadUnderside> wide;
+  std::unique_ptr<HeadBlocks> blocks;
+  if (head) {
+    printed = std::make_unique<PrintedSoFar>(grid_over(mesh, head->cell_mm()));
+    // A tip anywhere in its cell against material anywhere in its own, as the shells are checked.
+    wide = std::make_unique<HeadUnderside>(head->widened_by_one_cell());
+    blocks = std::make_unique<HeadBlocks>(*wide);
+  }
+  const std::size_t n = std::min(layers.size(), toolpaths.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    const Layer& layer = layers[i];
+    LayerToolpaths& lt = toolpaths[i];
+    const bool active = i > 0 && layer.bottom_z_mm >= options.min_z_mm - 1e-9;
+    const double next_cut = i + 1 < layers.size() ? layers[i + 1].slice_z_mm : layer.top_z_mm + 0.5 * layer.height_mm();
+    std::vector<PathSamples> samples;
+    if (active) {
+      std::vector<std::size_t> chosen;
+      for (std::size_t p = 0; p < lt.paths.size(); ++p) {
+        const ExtrusionPath& path = lt.paths[p];
+        if (!path.nonplanar && path.points.size() >= 2 && contours_role(options, path.role)) chosen.push_back(p);
+      }
+      samples.resize(chosen.size());
+      tbb::parallel_for(std::size_t(0), chosen.size(), [&](std::size_t k) {
+        samples[k] = sample_path(lt.paths[chosen[k]], layer, next_cut, tops, options.sample_step_mm);
+        samples[k].path = chosen[k];
+      });
+      samples.erase(std::remove_if(samples.begin(), samples.end(), [](const PathSamples& s) { return s.moved_count == 0; }),
+                    samples.end());
+    }
+    if (printed && i < slices.size()) printed->add_slice(slices[i], layer.top_z_mm);
+    if (printed && !samples.empty()) report.points_blocked += drop_blocked(samples, *printed, *blocks);
+    for (PathSamples& s : samples) {
+      if (s.moved_count == 0) continue;
+      ExtrusionPath& path = lt.paths[s.path];
+      for (std::size_t k = 0; k < s.points.size(); ++k)
+        if (!s.moved[k]) s.points[k].z() = layer.top_z_mm;
+      report.points_moved += s.moved_count;
+      ++report.paths_contoured;
+      path.points = simplify_path_3d(s.points, options.tolerance_mm);
+      path.bead_heights_mm.clear();
+      for (const Vec3& p : path.points) path.bead_heights_mm.push_back(p.z() - layer.bottom_z_mm);
+      path.contoured = true;
+    }
+    if (!printed) continue;
+    for (const ExtrusionPath& path : lt.paths)
+      if (path.nonplanar || path.contoured) printed->add_path(path.points, path.width_mm);
+  }
+  return report;
+}
+
+void compensate_nozzle_slope(std::vector<LayerToolpaths>& toolpaths, double tip_diameter_mm) {
+  const double half_tip = 0.5 * tip_diameter_mm;
+  for (LayerToolpaths& layer : toolpaths) {
+    for (ExtrusionPath& path : layer.paths) {
+      if ((!path.nonplanar && !path.contoured) || path.points.size() < 2) continue;
+      if (path.bead_heights_mm.size() != path.points.size()) path.bead_heights_mm.assign(path.points.size(), path.height_mm);
+      // sin of the slope of each segment along the path (0 for a vertical or empty one).
+      std::vector<double> sin_slope(path.points.size() - 1, 0.0);
+      for (std::size_t i = 0; i + 1 < path.points.size(); ++i) {
+        const Vec3 d = path.points[i + 1] - path.points[i];
+        const double length = d.norm();
+        if (length > 1e-9 && d.head<2>().norm() > 1e-9) sin_slope[i] = std::abs(d.z()) / length;
+      }
+      for (std::size_t i = 0; i < path.points.size(); ++i) {
+        const double before = i > 0 ? sin_slope[i - 1] : 0.0;
+        const double after = i + 1 < path.points.size() ? sin_slope[i] : 0.0;
+        path.points[i].z() += half_tip * std::max(before, after);
+      }
+    }
+  }
+}
+
+}  // namespace nps
