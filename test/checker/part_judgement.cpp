@@ -126,7 +126,7 @@ Judgement judge(const TriangleMesh& mesh, const std::string& gcode, const CheckO
     if (replay.visible_surface[c] >= 0) add_error(j.kept_top, error, kept_sum);
     if (columns.top_normal_z(c) >= min_nz) add_error(j.upward_top, error, upward_sum);
   }
-  // Every sample of every extrusion that stays visible (nothing ends up more than half a layer
+  // Every sample of every extrusion that stays visible (nothing ends up more than a quarter layer
   // above it) over an upward facet: the nozzle's Z against the model's top there.
   for (const Move& m : moves.moves) {
     if (!m.extrusion) continue;
@@ -136,7 +136,7 @@ Judgement judge(const TriangleMesh& mesh, const std::string& gcode, const CheckO
       const Vec2 at = (p.head<2>() - frame.origin) / frame.cell_mm;
       if (at.x() < 0 || at.y() < 0 || at.x() >= frame.nx || at.y() >= frame.ny) continue;
       const std::size_t c = frame.index(static_cast<int>(at.x()), static_cast<int>(at.y()));
-      if (replay.printed.is_empty(c) || replay.printed.at(c) > p.z() + 0.5 * o.layers.layer_height_mm) continue;
+      if (replay.printed.is_empty(c) || replay.printed.at(c) > p.z() + 0.25 * o.layers.layer_height_mm) continue;
       if (std::isnan(columns.top(c)) || columns.top_normal_z(c) < min_nz) continue;
       const double model = probe.top(p.head<2>());
       if (!std::isnan(model)) add_error(j.upward_path_top, std::abs(p.z() - model), upward_path_sum);

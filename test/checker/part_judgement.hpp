@@ -50,7 +50,7 @@ struct Judgement {
   // even for a perfect path (0.02 mm at 10 degrees, 0.04 mm at 20).
   TopError kept_top;
   TopError upward_top;    // on every printed cell whose model top is an upward facet within the nonplanar angle
-  // The nozzle Z of every visible extrusion sample (no material ends up more than half a layer
+  // The nozzle Z of every visible extrusion sample (no material ends up more than a quarter layer
   // above it) over those upward facets against the model's top under it: what the slicer's
   // choice of Z gives, planar steps or contoured, without the flat bead's width/4 * tan(slope).
   TopError upward_path_top;

@@ -1,6 +1,7 @@
 // Z contouring, surface-following flow and the nozzle's lift on slopes, judged on the G-code by the independent checker.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <map>
@@ -88,7 +89,11 @@ std::vector<Part> contouring_parts() {
   };
 }
 
-// The generic printer's own head (its nozzle cone and the URDF links) judges the contoured points.
+// The generic printer's own head (its nozzle cone and the URDF links) judges the contoured
+// points. The top error is the checker's nozzle path against the model's top on the upward
+// area (facets up to 35 degrees): the height field of its flat beads holds width/4 * tan(slope)
+// more on any slope however exact the path (0.065 mm at 30 degrees, more than the 0.2 mm
+// layers' steps leave), so it is printed for the record only.
 TEST(ZContouring, HalvesThePlanarTopErrorWithoutCollisionsAndKeepsTheExtrusion) {
   for (const Part& part : contouring_parts()) {
     SCOPED_TRACE(part.name);
@@ -97,65 +102,99 @@ TEST(ZContouring, HalvesThePlanarTopErrorWithoutCollisionsAndKeepsTheExtrusion) 
         "generic_marlin", {{"nonplanar_layers", part.nonplanar ? "true" : "false"}, {"z_contouring", "true"}});
     const Sliced flat = slice_and_measure(part.mesh, planar, 35.0);
     const Sliced smooth = slice_and_measure(part.mesh, contoured, 35.0);
-    std::cout << "[ measured ] " << part.name << ": top error mean planar " << flat.judgement.upward_top.mean_mm
-              << " mm, contoured " << smooth.judgement.upward_top.mean_mm << " mm (" << smooth.judgement.upward_top.cells
-              << " cells); nozzle path planar " << flat.judgement.upward_path_top.mean_mm << " mm, contoured "
-              << smooth.judgement.upward_path_top.mean_mm << " mm; collisions " << smooth.judgement.collisions.size() << "; filament " << flat.filament_mm
+    const Judgement& f = flat.judgement;
+    const Judgement& c = smooth.judgement;
+    std::cout << "[ measured ] " << part.name << ": top error (nozzle path) mean planar " << f.upward_path_top.mean_mm
+              << " mm, contoured " << c.upward_path_top.mean_mm << " mm (" << c.upward_path_top.cells
+              << " samples); bead height field planar " << f.upward_top.mean_mm << " mm, contoured "
+              << c.upward_top.mean_mm << " mm; collisions " << c.collisions.size() << "; filament " << flat.filament_mm
               << " -> " << smooth.filament_mm << " mm" << smooth.notes << "\n";
-    ASSERT_GT(smooth.judgement.upward_top.cells, 1000u);
-    EXPECT_LE(smooth.judgement.upward_top.mean_mm, 0.5 * flat.judgement.upward_top.mean_mm)
+    ASSERT_GT(c.upward_path_top.cells, 1000u);
+    EXPECT_LE(c.upward_path_top.mean_mm, 0.5 * f.upward_path_top.mean_mm)
         << "mean top error of the contoured slice against the planar one";
-    EXPECT_TRUE(smooth.judgement.collisions.empty())
-        << smooth.judgement.collisions.size() << " collisions, first: " << smooth.judgement.collisions.front().describe();
+    EXPECT_TRUE(c.collisions.empty()) << c.collisions.size() << " collisions, first: " << c.collisions.front().describe();
     EXPECT_NEAR(smooth.filament_mm, flat.filament_mm, 0.03 * flat.filament_mm) << "total extrusion";
     if (part.nonplanar) {
       // The band the clipped surface leaves beside the post is what contouring adds there.
-      const PrintConfig shells_only = shipped_profile("generic_marlin");
-      const Sliced shells = slice_and_measure(part.mesh, shells_only, 35.0);
-      std::cout << "[ measured ] " << part.name << ": nonplanar shells alone " << shells.judgement.upward_top.mean_mm
-                << " mm\n";
-      EXPECT_LT(smooth.judgement.upward_top.mean_mm, 0.8 * shells.judgement.upward_top.mean_mm)
+      const Sliced shells = slice_and_measure(part.mesh, shipped_profile("generic_marlin"), 35.0);
+      std::cout << "[ measured ] " << part.name << ": nonplanar shells alone " << shells.judgement.upward_path_top.mean_mm
+                << " mm" << shells.notes << "\n";
+      ASSERT_NE(shells.notes.find("clipped"), std::string::npos) << "the post must clip the surface" << shells.notes;
+      EXPECT_LT(c.upward_path_top.mean_mm, 0.5 * shells.judgement.upward_path_top.mean_mm)
           << "contouring the band beside the post against the clipped nonplanar shells alone";
     }
   }
 }
 
-// Per nonplanar shell (surface, depth), the filament its extrusions push, in mm3.
-std::map<std::pair<int, double>, double> shell_volumes(const std::string& gcode, const PrintConfig& config) {
+struct ShellMeasure {
+  double volume_mm3 = 0.0;  // filament pushed by its extrusions
+  double area_mm2 = 0.0;    // seen from above: cells of 0.05 mm within half a bead width of its paths
+};
+
+// Per nonplanar shell (surface, depth) of 'gcode', what it extrudes and the area its beads cover.
+std::map<std::pair<int, double>, ShellMeasure> measure_shells(const std::string& gcode, const PrintConfig& config) {
   const double filament_area = kPi * 0.25 * config.filament_diameter_mm * config.filament_diameter_mm;
-  std::map<std::pair<int, double>, double> volumes;
-  for (const Move& m : read_moves(gcode, config.extrusion_width_mm).moves)
-    if (m.extrusion && m.surface >= 0) volumes[{m.surface, m.depth_mm}] += m.filament_mm * filament_area;
-  return volumes;
+  const double cell = 0.05;
+  std::map<std::pair<int, double>, std::vector<const Move*>> by_shell;
+  const MoveList list = read_moves(gcode, config.extrusion_width_mm);
+  for (const Move& m : list.moves)
+    if (m.extrusion && m.surface >= 0) by_shell[{m.surface, m.depth_mm}].push_back(&m);
+  std::map<std::pair<int, double>, ShellMeasure> out;
+  for (const auto& [shell, moves] : by_shell) {
+    Vec2 lo = Vec2::Constant(1e9), hi = Vec2::Constant(-1e9);
+    for (const Move* m : moves) {
+      lo = lo.cwiseMin(m->from.head<2>().cwiseMin(m->to.head<2>()) - Vec2::Constant(m->width_mm));
+      hi = hi.cwiseMax(m->from.head<2>().cwiseMax(m->to.head<2>()) + Vec2::Constant(m->width_mm));
+    }
+    const int nx = static_cast<int>((hi.x() - lo.x()) / cell) + 1, ny = static_cast<int>((hi.y() - lo.y()) / cell) + 1;
+    std::vector<char> covered(static_cast<std::size_t>(nx) * ny, 0);
+    ShellMeasure& measure = out[shell];
+    for (const Move* m : moves) {
+      measure.volume_mm3 += m->filament_mm * filament_area;
+      const Vec2 a = m->from.head<2>(), d = m->to.head<2>() - a;
+      const double r = 0.5 * m->width_mm, len2 = d.squaredNorm();
+      const Vec2 box_lo = a.cwiseMin(a + d) - Vec2::Constant(r), box_hi = a.cwiseMax(a + d) + Vec2::Constant(r);
+      for (int iy = static_cast<int>((box_lo.y() - lo.y()) / cell); iy <= static_cast<int>((box_hi.y() - lo.y()) / cell); ++iy)
+        for (int ix = static_cast<int>((box_lo.x() - lo.x()) / cell); ix <= static_cast<int>((box_hi.x() - lo.x()) / cell); ++ix) {
+          const Vec2 c = lo + Vec2(ix + 0.5, iy + 0.5) * cell;
+          const double t = len2 > 0.0 ? std::clamp((c - a).dot(d) / len2, 0.0, 1.0) : 0.0;
+          if ((a + t * d - c).squaredNorm() <= r * r) covered[static_cast<std::size_t>(iy) * nx + ix] = 1;
+        }
+    }
+    for (char c : covered) measure.area_mm2 += c ? cell * cell : 0.0;
+  }
+  return out;
 }
 
-// A shell is the surface lowered by its depth, one layer thick along z: over the part's top
-// (the whole square here), area x thickness is size^2 x layer height.
+// A shell is the surface lowered by its depth, one layer thick along z, so what it fills is its
+// area seen from above times the layer height, whatever the curvature. The domes and bowls here
+// are 45 degrees steep at their corners, under a needle of a head that reaches all of them.
 TEST(SurfaceFlow, ShellVolumeOfConvexAndConcaveTopsIsAreaTimesThickness) {
   const double size = 20.0, layer = 0.2;
   for (bool up : {true, false}) {
     SCOPED_TRACE(up ? "dome" : "bowl");
-    const TriangleMesh mesh = make_cap_block(size, 35.0, 3.0, up);
-    double error_with = 0.0, error_without = 0.0;
+    const TriangleMesh mesh = make_cap_block(size, 45.0, 3.0, up);
+    double error_with = 0.0, error_without = 1.0;
     for (bool correction : {true, false}) {
       const PrintConfig config = shipped_profile(
-          "ultimaker2_nozzle_only", {{"nonplanar_max_angle_deg", "36"}, {"layer_height_mm", "0.2"}, {"collision_model", "cone"},
+          "ultimaker2_nozzle_only", {{"nonplanar_max_angle_deg", "46"}, {"layer_height_mm", "0.2"}, {"collision_model", "cone"},
+                                     {"printhead_cone_angle_deg", "80"}, {"printhead_cone_height_mm", "1"},
                                      {"surface_flow_correction", correction ? "true" : "false"}});
-      const Sliced s = slice_and_measure(mesh, config, 36.0);
-      const auto volumes = shell_volumes(s.gcode, config);
-      ASSERT_EQ(volumes.size(), 3u) << "one surface with its three shells";
-      const double expected = size * size * layer;
-      for (const auto& [shell, volume] : volumes) {
-        const double error = volume / expected - 1.0;
+      const Sliced s = slice_and_measure(mesh, config, 46.0);
+      const auto shells = measure_shells(s.gcode, config);
+      ASSERT_EQ(shells.size(), 3u) << "one surface with its three shells" << s.notes;
+      for (const auto& [shell, measure] : shells) {
+        const double expected = measure.area_mm2 * layer;
+        const double error = measure.volume_mm3 / expected - 1.0;
         std::cout << "[ measured ] " << (up ? "dome" : "bowl") << (correction ? " with" : " without")
-                  << " the correction: shell at depth " << shell.second << ": " << volume << " mm3 against "
-                  << expected << " (" << 100.0 * error << " %)" << s.notes << "\n";
-        double& worst = correction ? error_with : error_without;
-        if (std::abs(error) > std::abs(worst)) worst = error;
+                  << " the correction: shell at depth " << shell.second << ": " << measure.volume_mm3 << " mm3 over "
+                  << measure.area_mm2 << " mm2 (" << 100.0 * error << " % off area x thickness)\n";
+        if (correction) error_with = std::max(error_with, std::abs(error));
+        if (!correction) error_without = std::min(error_without, std::abs(error));
       }
     }
-    EXPECT_LE(std::abs(error_with), 0.02) << "volume per shell with the correction against area x thickness";
-    EXPECT_GT(std::abs(error_without), 0.02) << "the 3D-length flow must miss by more, or this test proves nothing";
+    EXPECT_LE(error_with, 0.02) << "worst shell with the correction, against area x thickness";
+    EXPECT_GT(error_without, 0.02) << "best shell without it: the 3D-length flow must miss, or this test proves nothing";
   }
 }
 
