@@ -278,12 +278,39 @@ ZContouringReport contour_top_paths(const TriangleMesh& mesh, const std::vector<
   return report;
 }
 
+namespace {
+
+// Splits every segment longer than 'tip_mm' 'tip_mm' / 2 from both ends, so a turn into a
+// steeper segment lifts the nozzle only within the tip's reach of the corner.
+void split_near_corners(ExtrusionPath& path, double tip_mm) {
+  std::vector<Vec3> points{path.points.front()};
+  std::vector<double> beads{path.bead_heights_mm.front()};
+  for (std::size_t i = 1; i < path.points.size(); ++i) {
+    const Vec3& a = path.points[i - 1];
+    const Vec3& b = path.points[i];
+    const double length = (b - a).head<2>().norm();
+    if (length > tip_mm) {
+      for (double t : {0.5 * tip_mm / length, 1.0 - 0.5 * tip_mm / length}) {
+        points.push_back(a + t * (b - a));
+        beads.push_back(path.bead_heights_mm[i - 1] + t * (path.bead_heights_mm[i] - path.bead_heights_mm[i - 1]));
+      }
+    }
+    points.push_back(b);
+    beads.push_back(path.bead_heights_mm[i]);
+  }
+  path.points = std::move(points);
+  path.bead_heights_mm = std::move(beads);
+}
+
+}  // namespace
+
 void compensate_nozzle_slope(std::vector<LayerToolpaths>& toolpaths, double tip_diameter_mm) {
   const double half_tip = 0.5 * tip_diameter_mm;
   for (LayerToolpaths& layer : toolpaths) {
     for (ExtrusionPath& path : layer.paths) {
       if ((!path.nonplanar && !path.contoured) || path.points.size() < 2) continue;
       if (path.bead_heights_mm.size() != path.points.size()) path.bead_heights_mm.assign(path.points.size(), path.height_mm);
+      split_near_corners(path, tip_diameter_mm);
       // sin of the slope of each segment along the path (0 for a vertical or empty one).
       std::vector<double> sin_slope(path.points.size() - 1, 0.0);
       for (std::size_t i = 0; i + 1 < path.points.size(); ++i) {
@@ -291,11 +318,14 @@ void compensate_nozzle_slope(std::vector<LayerToolpaths>& toolpaths, double tip_
         const double length = d.norm();
         if (length > 1e-9 && d.head<2>().norm() > 1e-9) sin_slope[i] = std::abs(d.z()) / length;
       }
+      // A corner takes the steeper of its two segments: the tip stands on both there.
+      std::vector<double> lift(path.points.size());
       for (std::size_t i = 0; i < path.points.size(); ++i) {
         const double before = i > 0 ? sin_slope[i - 1] : 0.0;
         const double after = i + 1 < path.points.size() ? sin_slope[i] : 0.0;
-        path.points[i].z() += half_tip * std::max(before, after);
+        lift[i] = half_tip * std::max(before, after);
       }
+      for (std::size_t i = 0; i < path.points.size(); ++i) path.points[i].z() += lift[i];
     }
   }
 }

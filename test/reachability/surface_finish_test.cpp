@@ -198,5 +198,52 @@ TEST(SurfaceFlow, ShellVolumeOfConvexAndConcaveTopsIsAreaTimesThickness) {
   }
 }
 
+// Jin et al. 2017: on a slope along the path the nozzle rides D/2 * sin(slope) higher, D the flat
+// of its tip, and the bead (so the flow) stays as it was. A 15 degree ramp z = base + x tan(15)
+// printed nonplanar; every long move of the top shell is judged at its middle.
+TEST(NozzleSlopeCompensation, RaisesTheNozzleByHalfTheTipTimesTheSlopeAndKeepsTheFlow) {
+  const double slope_deg = 15.0, base = 1.0, tip = 0.8;
+  const TriangleMesh mesh = models::make_ramp(slope_deg, 20.0, 15.0, base);
+  const double rise = std::tan(slope_deg * kPi / 180.0);
+  std::map<bool, double> top_filament;
+  for (bool compensate : {false, true}) {
+    SCOPED_TRACE(compensate ? "compensated" : "not compensated");
+    const PrintConfig config = shipped_profile(
+        "ultimaker2_nozzle_only", {{"collision_model", "cone"}, {"nozzle_tip_diameter_mm", "0.8"},
+                                   {"nozzle_slope_compensation", compensate ? "true" : "false"}});
+    const Sliced s = slice_and_measure(mesh, config, 20.0);
+    TriangleMesh placed = mesh;
+    place_part(placed, config);
+    const double x0 = placed.bounds().min.x();  // where the ramp starts rising
+    double lift_sum = 0.0, expected_sum = 0.0;
+    std::size_t judged = 0;
+    for (const Move& m : read_moves(s.gcode, config.extrusion_width_mm).moves) {
+      if (!m.extrusion || m.surface < 0 || m.depth_mm > 1e-9) continue;
+      top_filament[compensate] += m.filament_mm;
+      const Vec3 d = m.to - m.from;
+      if (d.head<2>().norm() < 1.0) continue;
+      const Vec3 middle = 0.5 * (m.from + m.to);
+      const double model = base + (middle.x() - x0) * rise;
+      // The ramp's slope along the move: its rise per mm of the move's direction.
+      const double along = std::atan(std::abs(rise * d.x()) / d.head<2>().norm());
+      const double expected = compensate ? 0.5 * tip * std::sin(along) : 0.0;
+      const double lift = middle.z() - model;
+      EXPECT_GE(lift, expected - 0.003) << "line " << m.line << ": the tip would cut into the bead";
+      EXPECT_LE(lift, (compensate ? 0.5 * tip * std::sin(slope_deg * kPi / 180.0) : 0.0) + 0.003)
+          << "line " << m.line << ": higher than the steepest slope asks";
+      lift_sum += lift;
+      expected_sum += expected;
+      ++judged;
+    }
+    ASSERT_GT(judged, 50u);
+    std::cout << "[ measured ] 15 degree ramp, " << (compensate ? "compensated" : "not compensated") << ": mean lift "
+              << lift_sum / judged << " mm at " << judged << " move middles, expected " << expected_sum / judged
+              << " mm; top shell filament " << top_filament[compensate] << " mm\n";
+    if (compensate) EXPECT_NEAR(lift_sum / judged, expected_sum / judged, 0.1 * expected_sum / judged);
+  }
+  EXPECT_NEAR(top_filament[true], top_filament[false], 0.005 * top_filament[false])
+      << "the bead stays as it was: the lifted nozzle extrudes what the unlifted one does";
+}
+
 }  // namespace
 }  // namespace nps::check
