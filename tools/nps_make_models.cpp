@@ -42,6 +42,14 @@ int main(int argc, char** argv) {
       std::snprintf(name, sizeof name, "ramp_%02d.stl", angle);
       write_model(folder, name, make_ramp(angle, 40.0, 20.0, 2.0));
     }
+    // The parts of the surface-finish tests (issue 15): Z contouring, flow and the nozzle's lift.
+    write_model(folder, "finish_ramp_30.stl", make_ramp(30.0, 12.0, 12.0, 1.0));
+    write_model(folder, "finish_cone_30.stl", make_cone_block(16.0, 7.0, 30.0));
+    write_model(folder, "finish_dome_25.stl", make_sphere_cap_block(24.0, 14.4, 1.0, 36));
+    write_model(folder, "finish_ramp_with_post.stl",
+                make_shells({{make_ramp(6.0, 30.0, 20.0, 1.0), nps::Vec3::Zero()},
+                             {make_box(nps::Vec3(5.0, 5.0, 10.0)), nps::Vec3(12.0, 7.5, 0.0)}},
+                            "ramp with post"));
   } catch (const std::exception& error) {
     std::fprintf(stderr, "nps_make_models: %s\n", error.what());
     return 1;

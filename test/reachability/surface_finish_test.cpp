@@ -49,27 +49,6 @@ Sliced slice_and_measure(const TriangleMesh& mesh, const PrintConfig& config, do
   return s;
 }
 
-// A block whose top rises as a cone of 'slope_deg' to its apex in the middle.
-TriangleMesh make_cone_block(double size, double radius, double slope_deg) {
-  const double rise = std::tan(slope_deg * kPi / 180.0);
-  return models::make_heightfield_block(size, size, 48, [=](double x, double y) {
-    const double r = std::hypot(x - 0.5 * size, y - 0.5 * size);
-    return 1.0 + std::max(0.0, radius - r) * rise;
-  }, "cone block");
-}
-
-// A 'size' square block whose whole top is a spherical cap, up (a dome) or down (a bowl), its
-// slope 'corner_deg' at the corners; its lowest top point 'base' above the bed.
-TriangleMesh make_cap_block(double size, double corner_deg, double base, bool up) {
-  const double sphere = size / std::sqrt(2.0) / std::sin(corner_deg * kPi / 180.0);
-  const double corner = std::sqrt(sphere * sphere - 0.5 * size * size);
-  return models::make_heightfield_block(size, size, 60, [=](double x, double y) {
-    const double r2 = (x - 0.5 * size) * (x - 0.5 * size) + (y - 0.5 * size) * (y - 0.5 * size);
-    const double cap = std::sqrt(sphere * sphere - r2) - corner;
-    return up ? base + cap : base + (sphere - corner) - cap;
-  }, up ? "dome block" : "bowl block");
-}
-
 struct Part {
   std::string name;
   TriangleMesh mesh;
@@ -79,7 +58,7 @@ struct Part {
 std::vector<Part> contouring_parts() {
   return {
       {"30 degree ramp", models::make_ramp(30.0, 12.0, 12.0, 1.0), false},
-      {"30 degree cone", make_cone_block(16.0, 7.0, 30.0), false},
+      {"30 degree cone", models::make_cone_block(16.0, 7.0, 30.0), false},
       {"25 degree dome", models::make_sphere_cap_block(24.0, 14.4, 1.0, 36), false},
       {"band beside a post",
        models::make_shells({{models::make_ramp(6.0, 30.0, 20.0, 1.0), Vec3::Zero()},
@@ -173,7 +152,7 @@ TEST(SurfaceFlow, ShellVolumeOfConvexAndConcaveTopsIsAreaTimesThickness) {
   const double size = 20.0, layer = 0.2;
   for (bool up : {true, false}) {
     SCOPED_TRACE(up ? "dome" : "bowl");
-    const TriangleMesh mesh = make_cap_block(size, 45.0, 3.0, up);
+    const TriangleMesh mesh = models::make_cap_block(size, 45.0, 3.0, up);
     double error_with = 0.0, error_without = 1.0;
     for (bool correction : {true, false}) {
       const PrintConfig config = shipped_profile(

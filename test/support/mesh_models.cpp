@@ -2,6 +2,7 @@
 #include "support/mesh_models.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <stdexcept>
@@ -206,6 +207,25 @@ TriangleMesh make_sphere_cap_block(double sphere_radius, double size, double bas
     return base_height + std::sqrt(sphere_radius * sphere_radius - dx * dx - dy * dy) - corner_height;
   };
   return make_heightfield_block(size, size, grid, height, "sphere cap block");
+}
+
+TriangleMesh make_cone_block(double size, double radius, double slope_deg) {
+  const double rise = std::tan(slope_deg * M_PI / 180.0);
+  const auto height = [=](double x, double y) {
+    return 1.0 + std::max(0.0, radius - std::hypot(x - 0.5 * size, y - 0.5 * size)) * rise;
+  };
+  return make_heightfield_block(size, size, 48, height, "cone block");
+}
+
+TriangleMesh make_cap_block(double size, double corner_deg, double base, bool up) {
+  const double sphere = size / std::sqrt(2.0) / std::sin(corner_deg * M_PI / 180.0);
+  const double corner = std::sqrt(sphere * sphere - 0.5 * size * size);
+  const auto height = [=](double x, double y) {
+    const double r2 = (x - 0.5 * size) * (x - 0.5 * size) + (y - 0.5 * size) * (y - 0.5 * size);
+    const double cap = std::sqrt(sphere * sphere - r2) - corner;
+    return up ? base + cap : base + (sphere - corner) - cap;
+  };
+  return make_heightfield_block(size, size, 60, height, up ? "dome block" : "bowl block");
 }
 
 TriangleMesh make_sincos_waves(double size, double amplitude, double base_height, double wavelength, int grid) {

@@ -52,6 +52,14 @@ TriangleMesh make_slope_beside_post(double slope_deg, double size, double base_h
 TriangleMesh make_dome_under_roof(double sphere_radius, double size, double base_height, int grid, double gap,
                                   double overhang, double clearance, double roof_thickness);
 
+// A 'size' square block 1 mm high whose top rises as a cone of 'slope_deg' to its apex in the
+// middle, 'radius' from it (issue 15's cone).
+TriangleMesh make_cone_block(double size, double radius, double slope_deg);
+
+// A 'size' square block whose whole top is a spherical cap, up (a dome) or down (a bowl), its
+// slope 'corner_deg' at the corners; its lowest top point 'base' above the bed.
+TriangleMesh make_cap_block(double size, double corner_deg, double base, bool up);
+
 // A block whose top is z = height(x, y) over [0, size_x] x [0, size_y] and whose bottom is z = 0,
 // with 'grid' cells per side on the top, bottom and walls so all edges are shared; 'model' names
 // it in errors. 'height' must stay > 0.

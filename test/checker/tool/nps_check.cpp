@@ -114,10 +114,11 @@ int judge(const std::vector<std::string>& args) {
   const nps::check::Judgement j = nps::check::judge(mesh, text.str(), nps::check::options_from(config), reach);
   std::printf(
       "collisions=%zu reachable_mm2=%.1f kept_mm2=%.1f kept_unreachable_mm2=%.1f ratio=%.3f path_error_mean_mm=%.4f "
-      "path_error_max_mm=%.3f top_error_mean_mm=%.4f top_error_max_mm=%.3f upward_top_error_mean_mm=%.4f\n",
+      "path_error_max_mm=%.3f top_error_mean_mm=%.4f top_error_max_mm=%.3f upward_top_error_mean_mm=%.4f "
+      "upward_path_error_mean_mm=%.4f\n",
       j.collisions.size(), j.reachable_mm2, j.kept_reachable_mm2, j.kept_unreachable_mm2,
       j.reachable_mm2 > 0 ? j.kept_reachable_mm2 / j.reachable_mm2 : 1.0, j.path_top.mean_mm, j.path_top.max_mm,
-      j.kept_top.mean_mm, j.kept_top.max_mm, j.upward_top.mean_mm);
+      j.kept_top.mean_mm, j.kept_top.max_mm, j.upward_top.mean_mm, j.upward_path_top.mean_mm);
   std::cout << j.summary(shown);
   if (!image.empty()) write_picture(j, image);
   return 0;
