@@ -339,6 +339,7 @@ SliceResult Slicer::plan_once(const TriangleMesh& mesh, const ProgressCallback& 
     }
   }
 
+  if (c.z_contouring || c.nozzle_slope_compensation) report_progress(progress, {"top finish", 0.82, -1});
   finish_tops(c, mesh, printer_.get(), result);
 
   // Contours too small for one line leave only the skirt: as empty a print as no contour at all.
