@@ -10,10 +10,13 @@ HeadUnderside::HeadUnderside(double cell_mm, int radius_cells)
     : cell_mm_(cell_mm),
       radius_(std::max(0, radius_cells)),
       lowest_(static_cast<std::size_t>(2 * radius_ + 1) * static_cast<std::size_t>(2 * radius_ + 1), kNone),
-      part_(lowest_.size(), 0) {}
+      part_(lowest_.size(), 0),
+      centre_(lowest_.size(), kNone),
+      centre_part_(lowest_.size(), 0) {}
 
 void HeadUnderside::add_part(const std::string& name, int x0, int y0, int columns, int rows,
-                             const std::vector<double>& lowest_mm) {
+                             const std::vector<double>& lowest_mm, const std::vector<double>& at_centre_mm) {
+  const std::vector<double>& centre_mm = at_centre_mm.empty() ? lowest_mm : at_centre_mm;
   auto found = std::find(part_names_.begin(), part_names_.end(), name);
   if (found == part_names_.end()) found = part_names_.insert(part_names_.end(), name);
   const auto id = static_cast<std::uint8_t>(found - part_names_.begin());
@@ -30,6 +33,11 @@ void HeadUnderside::add_part(const std::string& name, int x0, int y0, int column
         lowest_[i] = z;
         part_[i] = id;
       }
+      const float zc = static_cast<float>(centre_mm[static_cast<std::size_t>(r) * columns + c]);
+      if (zc < centre_[i]) {
+        centre_[i] = zc;
+        centre_part_[i] = id;
+      }
     }
   }
 }
@@ -42,9 +50,16 @@ void HeadUnderside::set_tip_zone(double radius_mm, double height_mm) {
     for (int dx = -r; dx <= r; ++dx) {
       if (std::max(std::abs(dx), std::abs(dy)) > radius_) continue;
       if (std::hypot(dx, dy) * cell_mm_ > radius_mm) continue;
-      float& z = lowest_[index(dx, dy)];
-      if (z != kNone) z = std::max(z, static_cast<float>(height_mm));
+      for (float* z : {&lowest_[index(dx, dy)], &centre_[index(dx, dy)]})
+        if (*z != kNone) *z = std::max(*z, static_cast<float>(height_mm));
     }
+}
+
+HeadUnderside HeadUnderside::at_centres() const {
+  HeadUnderside centred = *this;
+  centred.lowest_ = centre_;
+  centred.part_ = centre_part_;
+  return centred;
 }
 
 HeadUnderside HeadUnderside::widened_by_one_cell() const {
@@ -54,20 +69,42 @@ HeadUnderside HeadUnderside::widened_by_one_cell() const {
   std::vector<char> smooth(part_names_.size(), 0);
   for (std::size_t i = 0; i < lowest_.size(); ++i)
     if (lowest_[i] <= tip_height_mm_ + 1e-6) smooth[part_[i]] = 1;
+  // Each offset takes the lowest of itself and of its 8 neighbours that are not smooth; in two
+  // passes of three: along rows ('own' with the offset itself, 'rough' without smooth parts),
+  // then down the columns (the offset's own row, the rough rows above and below).
+  std::vector<float> own(lowest_.size()), rough(lowest_.size(), kNone);
+  std::vector<std::uint8_t> own_part(lowest_.size()), rough_part(lowest_.size(), 0);
   for (int y = 0; y < n; ++y)
     for (int x = 0; x < n; ++x) {
-      float low = lowest_[static_cast<std::size_t>(y) * n + x];
-      std::uint8_t part = part_[static_cast<std::size_t>(y) * n + x];
-      for (int ny = std::max(0, y - 1); ny <= std::min(n - 1, y + 1); ++ny)
-        for (int nx = std::max(0, x - 1); nx <= std::min(n - 1, x + 1); ++nx) {
-          const std::size_t i = static_cast<std::size_t>(ny) * n + nx;
-          if (lowest_[i] < low && !smooth[part_[i]]) {
-            low = lowest_[i];
-            part = part_[i];
-          }
+      const std::size_t i = static_cast<std::size_t>(y) * n + x;
+      own[i] = lowest_[i];
+      own_part[i] = part_[i];
+      for (int nx = std::max(0, x - 1); nx <= std::min(n - 1, x + 1); ++nx) {
+        const std::size_t j = static_cast<std::size_t>(y) * n + nx;
+        if (smooth[part_[j]] || !(lowest_[j] < rough[i])) continue;
+        rough[i] = lowest_[j];
+        rough_part[i] = part_[j];
+        if (nx != x && rough[i] < own[i]) {
+          own[i] = rough[i];
+          own_part[i] = rough_part[i];
         }
-      wide.lowest_[static_cast<std::size_t>(y) * n + x] = low;
-      wide.part_[static_cast<std::size_t>(y) * n + x] = part;
+      }
+    }
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * n + x;
+      float low = own[i];
+      std::uint8_t part = own_part[i];
+      for (int ny : {y - 1, y + 1}) {
+        if (ny < 0 || ny >= n) continue;
+        const std::size_t j = static_cast<std::size_t>(ny) * n + x;
+        if (rough[j] < low) {
+          low = rough[j];
+          part = rough_part[j];
+        }
+      }
+      wide.lowest_[i] = low;
+      wide.part_[i] = part;
     }
   if (tip_height_mm_ > 0.0) wide.set_tip_zone(tip_radius_mm_, tip_height_mm_);
   return wide;
@@ -86,8 +123,9 @@ void add_cone(HeadUnderside& head, double angle_deg, double height_mm) {
   const double cell = head.cell_mm(), half_cell = 0.5 * cell;
   // Beyond the radius where the cone reaches its height there is no cone.
   const int r = std::min(head.radius_cells(), static_cast<int>(std::ceil(height_mm / slope / cell)) + 1);
-  std::vector<double> lowest;
+  std::vector<double> lowest, at_centre;
   lowest.reserve(static_cast<std::size_t>(2 * r + 1) * (2 * r + 1));
+  at_centre.reserve(lowest.capacity());
   for (int dy = -r; dy <= r; ++dy)
     for (int dx = -r; dx <= r; ++dx) {
       // The cone's lowest point over the cell: at the cell's point nearest the tip.
@@ -95,9 +133,11 @@ void add_cone(HeadUnderside& head, double angle_deg, double height_mm) {
       const double ny = std::max(0.0, std::abs(dy) * cell - half_cell);
       const double z = std::hypot(nx, ny) * slope;
       lowest.push_back(z <= height_mm ? z : static_cast<double>(HeadUnderside::kNone));
+      const double zc = std::hypot(dx, dy) * cell * slope;
+      at_centre.push_back(zc <= height_mm ? zc : static_cast<double>(HeadUnderside::kNone));
     }
   const int first = head.radius_cells() - r;
-  head.add_part("cone", first, first, 2 * r + 1, 2 * r + 1, lowest);
+  head.add_part("cone", first, first, 2 * r + 1, 2 * r + 1, lowest, at_centre);
 }
 
 }  // namespace nps
