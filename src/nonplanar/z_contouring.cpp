@@ -21,9 +21,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kGridMarginMm = 1.0;
 // A sample that moves less than this is planar (G-code has micrometres).
 constexpr double kMovedMm = 5e-4;
-// Cells of the material grid when no head gives its own, and the rows of the slice test.
+// Cells of the material grid when no head gives its own.
 constexpr double kMaskCellMm = 0.25;
-constexpr double kMaskRowMm = 0.05;
 
 // The upward facets of a mesh in a uniform XY grid: the lowest top above a height at any point.
 class ModelTops {
@@ -112,14 +111,12 @@ struct PathSamples {
   std::size_t moved_count = 0;
 };
 
-// 'covered(xy)': the next layer surely prints there, so the surface lies above its cut.
-template <typename Covered>
 PathSamples sample_path(const ExtrusionPath& path, const Layer& layer, double next_cut_mm, const ModelTops& tops,
-                        double step_mm, const Covered& covered) {
+                        double step_mm) {
   PathSamples s;
   const double low = layer.slice_z_mm;
   const auto add = [&](const Vec3& p) {
-    const double top = covered(p.head<2>()) ? kNaN : tops.lowest_above(p.head<2>(), low - 1e-6);
+    const double top = tops.lowest_above(p.head<2>(), low - 1e-6);
     const bool moves = !std::isnan(top) && top <= next_cut_mm + 1e-9 && std::abs(top - p.z()) > kMovedMm;
     s.points.emplace_back(p.x(), p.y(), moves ? std::max(top, low) : p.z());
     s.moved.push_back(moves ? 1 : 0);
@@ -148,13 +145,17 @@ class PrintedSoFar {
     const int y = std::clamp(static_cast<int>(std::floor((xy.y() - g.origin.y()) / g.cell_mm)), 0, g.rows - 1);
     return static_cast<int>(g.index(x, y));
   }
-  void raise(std::size_t cell, float z) {
-    float& h = material_.heights()[cell];
-    h = std::max(h, z);
-  }
+  void raise(std::size_t cell, float z) { material_.raise(cell, z); }
   void add_slice(const std::vector<CellRun>& runs, double z) {
-    for (const CellRun& run : runs)
-      for (int x = run.x0; x <= run.x1; ++x) raise(grid().index(x, run.y), static_cast<float>(z));
+    const auto top = static_cast<float>(z);
+    std::vector<float>& heights = material_.heights();
+    for (const CellRun& run : runs) {
+      for (int x = run.x0; x <= run.x1; ++x) {
+        float& h = heights[grid().index(x, run.y)];
+        h = std::max(h, top);
+      }
+      material_.note_raised(run.y, run.x0, run.x1, top);
+    }
   }
   // The bead of a path: every cell within half its width of its points (sampled a cell apart).
   void add_path(const std::vector<Vec3>& points, double width_mm) {
@@ -192,45 +193,6 @@ CellGrid grid_over(const TriangleMesh& mesh, double cell_mm) {
   return grid;
 }
 
-// A slice as the crossings of its edges with rows kMaskRowMm apart: whether a point lies inside
-// it, to the row's precision in y and exactly in x.
-class SliceRows {
- public:
-  SliceRows(double y0, double y1) : y0_(y0), rows_(std::max(1, static_cast<int>(std::ceil((y1 - y0) / kMaskRowMm)))) {}
-  void assign(const ExPolygons& slice) {
-    crossings_.assign(static_cast<std::size_t>(rows_), {});
-    const auto add_ring = [&](const Polygon& ring) {
-      for (std::size_t i = 0; i < ring.size(); ++i) {
-        const Vec2 a = unscaled_point(ring[i]), b = unscaled_point(ring[(i + 1) % ring.size()]);
-        if (a.y() == b.y()) continue;
-        const double lo = std::min(a.y(), b.y()), hi = std::max(a.y(), b.y());
-        const int first = std::max(0, static_cast<int>(std::ceil((lo - y0_) / kMaskRowMm - 0.5)));
-        const int last = std::min(rows_ - 1, static_cast<int>(std::ceil((hi - y0_) / kMaskRowMm - 0.5)) - 1);
-        for (int row = first; row <= last; ++row) {
-          const double y = y0_ + (row + 0.5) * kMaskRowMm;
-          crossings_[static_cast<std::size_t>(row)].push_back(a.x() + (b.x() - a.x()) * (y - a.y()) / (b.y() - a.y()));
-        }
-      }
-    };
-    for (const ExPolygon& e : slice) {
-      add_ring(e.contour);
-      for (const Polygon& hole : e.holes) add_ring(hole);
-    }
-    for (std::vector<double>& xs : crossings_) std::sort(xs.begin(), xs.end());
-  }
-  bool inside(const Vec2& xy) const {
-    const int row = static_cast<int>(std::floor((xy.y() - y0_) / kMaskRowMm));
-    if (row < 0 || row >= rows_ || crossings_.empty()) return false;
-    const std::vector<double>& xs = crossings_[static_cast<std::size_t>(row)];
-    return (std::upper_bound(xs.begin(), xs.end(), xy.x()) - xs.begin()) % 2 == 1;
-  }
-
- private:
-  double y0_;
-  int rows_;
-  std::vector<std::vector<double>> crossings_;
-};
-
 // Samples the head would meet at their moved height go back to the plane.
 std::size_t drop_blocked(std::vector<PathSamples>& layer_samples, PrintedSoFar& printed, const HeadBlocks& head) {
   std::vector<int> cells;
@@ -244,8 +206,7 @@ std::size_t drop_blocked(std::vector<PathSamples>& layer_samples, PrintedSoFar& 
       lowest_tip = std::min(lowest_tip, tips.back());
     }
   if (cells.empty()) return 0;
-  MaterialHeights& material = printed.material();
-  material.refresh_blocks();
+  const MaterialHeights& material = printed.material();
   // Nothing printed rises above the lowest tip by more than this: head blocks higher are passed.
   const float rise = std::max(0.0f, material.highest() - lowest_tip);
   if (material.highest() <= lowest_tip + head.lowest()) return 0;
@@ -281,20 +242,12 @@ ZContouringReport contour_top_paths(const TriangleMesh& mesh, const std::vector<
     wide = std::make_unique<HeadUnderside>(head->widened_by_one_cell());
     blocks = std::make_unique<HeadBlocks>(*wide);
   }
-  const BoundingBox3 bounds = mesh.bounds();
-  SliceRows next_slice(bounds.min.y() - kGridMarginMm, bounds.max.y() + kGridMarginMm);
   const std::size_t n = std::min(layers.size(), toolpaths.size());
-  std::vector<CellRun> runs = printed && !slices.empty() ? rasterize(grid, slices[0]) : std::vector<CellRun>();
   for (std::size_t i = 0; i < n; ++i) {
     const Layer& layer = layers[i];
     LayerToolpaths& lt = toolpaths[i];
     const bool active = i > 0 && layer.bottom_z_mm >= options.min_z_mm - 1e-9;
     const double next_cut = i + 1 < layers.size() ? layers[i + 1].slice_z_mm : layer.top_z_mm + 0.5 * layer.height_mm();
-    std::vector<CellRun> next_runs =
-        printed && i + 1 < slices.size() ? rasterize(grid, slices[i + 1]) : std::vector<CellRun>();
-    // Inside the next layer's slice the surface lies above its cut: no look-up needed.
-    if (active) next_slice.assign(i + 1 < slices.size() ? slices[i + 1] : ExPolygons());
-    const auto covered = [&](const Vec2& xy) { return next_slice.inside(xy); };
     std::vector<PathSamples> samples;
     if (active) {
       std::vector<std::size_t> chosen;
@@ -304,13 +257,13 @@ ZContouringReport contour_top_paths(const TriangleMesh& mesh, const std::vector<
       }
       samples.resize(chosen.size());
       tbb::parallel_for(std::size_t(0), chosen.size(), [&](std::size_t k) {
-        samples[k] = sample_path(lt.paths[chosen[k]], layer, next_cut, tops, options.sample_step_mm, covered);
+        samples[k] = sample_path(lt.paths[chosen[k]], layer, next_cut, tops, options.sample_step_mm);
         samples[k].path = chosen[k];
       });
       samples.erase(std::remove_if(samples.begin(), samples.end(), [](const PathSamples& s) { return s.moved_count == 0; }),
                     samples.end());
     }
-    if (printed) printed->add_slice(runs, layer.top_z_mm);
+    if (printed && i < slices.size()) printed->add_slice(rasterize(grid, slices[i]), layer.top_z_mm);
     if (printed && !samples.empty()) report.points_blocked += drop_blocked(samples, *printed, *blocks);
     for (PathSamples& s : samples) {
       if (s.moved_count == 0) continue;
@@ -324,7 +277,6 @@ ZContouringReport contour_top_paths(const TriangleMesh& mesh, const std::vector<
       for (const Vec3& p : path.points) path.bead_heights_mm.push_back(p.z() - layer.bottom_z_mm);
       path.contoured = true;
     }
-    runs = std::move(next_runs);
     if (!printed) continue;
     for (const ExtrusionPath& path : lt.paths)
       if (path.nonplanar || path.contoured) printed->add_path(path.points, path.width_mm);
