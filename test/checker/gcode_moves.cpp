@@ -33,11 +33,19 @@ struct ReaderState {
   int surface = -1;
   double depth = 0.0;
   int role = -1;
+  double layer_z = 0.0, layer_height = 0.0;
+  bool layer_height_pending = false;  // a ;LAYER_CHANGE waits for its ;HEIGHT:
 };
 
 void read_comment(const std::string& comment, int line, ReaderState& s, MoveList& out) {
   if (comment == "LAYER_CHANGE") {
     ++out.layer_changes;
+    s.layer_height_pending = true;
+  } else if (starts_with(comment, "Z:")) {
+    s.layer_z = number(trim(comment.substr(2)), line, "layer Z");
+  } else if (starts_with(comment, "HEIGHT:")) {
+    if (s.layer_height_pending) s.layer_height = number(trim(comment.substr(7)), line, "layer height");
+    s.layer_height_pending = false;
   } else if (starts_with(comment, "TYPE:")) {
     const std::string role = comment.substr(5);
     s.role = -1;
@@ -117,6 +125,8 @@ void read_command(const std::string& code, int line, ReaderState& s, MoveList& o
     m.surface = s.surface;
     m.depth_mm = s.depth;
     m.role = s.role;
+    m.layer_z_mm = s.layer_z;
+    m.layer_height_mm = s.layer_height;
     s.position = to;
     s.e = e;
     if ((m.to - m.from).norm() > 1e-12) out.moves.push_back(m);

@@ -17,6 +17,8 @@ struct Move {
   int surface = -1;        // ;NONPLANAR:surface <id>, -1 after ;NONPLANAR:none or before any
   double depth_mm = 0.0;   // ;NONPLANAR:... depth <mm>: 0 is the visible top shell
   int role = -1;           // index into MoveList::roles of the last ;TYPE:, -1 before any
+  double layer_z_mm = 0.0;       // last ;Z: (the top of the planar layer)
+  double layer_height_mm = 0.0;  // the first ;HEIGHT: after the last ;LAYER_CHANGE
 };
 
 struct MoveList {

@@ -105,6 +105,61 @@ TEST(ZContouring, HalvesThePlanarTopErrorWithoutCollisionsAndKeepsTheExtrusion) 
   }
 }
 
+// Flow of the contoured moves against the bead they lay: from the layer below (the layer's Z
+// minus its height, as the G-code comments say) up to the nozzle, so a point moved down half a
+// layer extrudes half a bead and one moved up half a layer one and a half. The planar moves of
+// the same role and width give the flow per mm of a full bead.
+struct BeadFlow {
+  std::size_t contoured = 0;    // moves with an end off their layer's plane
+  double filament_mm = 0.0;     // what they extrude
+  double off_bead_mm = 0.0;     // sum of |extruded - planar rate x XY length x bead / layer height|
+  double off_planar_mm = 0.0;   // the same against the planar rate alone (a flow blind to the bead)
+};
+
+BeadFlow judge_bead_flow(const std::string& gcode, double default_width_mm) {
+  const MoveList list = read_moves(gcode, default_width_mm);
+  const auto key = [](const Move& m) { return std::make_pair(m.role, std::lround(m.width_mm * 1000.0)); };
+  const auto on_plane = [](const Move& m, const Vec3& p) { return std::abs(p.z() - m.layer_z_mm) < 1e-4; };
+  std::map<std::pair<int, long>, std::vector<double>> rates;
+  for (const Move& m : list.moves) {
+    const double xy = (m.to - m.from).head<2>().norm();
+    if (m.extrusion && m.surface < 0 && xy >= 1.0 && on_plane(m, m.from) && on_plane(m, m.to))
+      rates[key(m)].push_back(m.filament_mm / xy);
+  }
+  BeadFlow flow;
+  for (const Move& m : list.moves) {
+    if (!m.extrusion || m.surface >= 0 || (on_plane(m, m.from) && on_plane(m, m.to))) continue;
+    auto found = rates.find(key(m));
+    if (found == rates.end() || m.layer_height_mm <= 0.0) continue;
+    std::vector<double>& r = found->second;
+    std::nth_element(r.begin(), r.begin() + r.size() / 2, r.end());
+    const double rate = r[r.size() / 2] * (m.to - m.from).head<2>().norm();
+    const double bead = 0.5 * (m.from.z() + m.to.z()) - (m.layer_z_mm - m.layer_height_mm);
+    ++flow.contoured;
+    flow.filament_mm += m.filament_mm;
+    flow.off_bead_mm += std::abs(m.filament_mm - rate * bead / m.layer_height_mm);
+    flow.off_planar_mm += std::abs(m.filament_mm - rate);
+  }
+  return flow;
+}
+
+TEST(ZContouring, ContouredMovesExtrudeTheBeadUnderTheNozzle) {
+  for (const Part& part : contouring_parts()) {
+    if (part.nonplanar) continue;
+    SCOPED_TRACE(part.name);
+    const PrintConfig config = shipped_profile("generic_marlin", {{"nonplanar_layers", "false"}, {"z_contouring", "true"}});
+    const Sliced s = slice_and_measure(part.mesh, config, 35.0);
+    const BeadFlow flow = judge_bead_flow(s.gcode, config.extrusion_width_mm);
+    std::cout << "[ measured ] " << part.name << ": " << flow.contoured << " contoured moves extrude " << flow.filament_mm
+              << " mm of filament, off the bead's flow by " << 100.0 * flow.off_bead_mm / flow.filament_mm
+              << " %, off the planar flow by " << 100.0 * flow.off_planar_mm / flow.filament_mm << " %\n";
+    ASSERT_GT(flow.contoured, 100u) << "contouring must move the top paths of this part";
+    EXPECT_LE(flow.off_bead_mm, 0.01 * flow.filament_mm) << "flow of the contoured moves against their beads";
+    EXPECT_GT(flow.off_planar_mm, 0.1 * flow.filament_mm)
+        << "the beads must differ from a layer's height, or this test cannot tell a flow blind to them";
+  }
+}
+
 struct ShellMeasure {
   double volume_mm3 = 0.0;  // filament pushed by its extrusions
   double area_mm2 = 0.0;    // seen from above: cells of 0.05 mm within half a bead width of its paths
