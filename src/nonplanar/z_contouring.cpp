@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <utility>
 
 #include "nonplanar_slicer/geometry/polygon_ops.hpp"
 #include "nonplanar_slicer/nonplanar/cell_grid.hpp"
@@ -44,6 +45,8 @@ class ModelTops {
       const double area = cross(t.a, t.b, t.c.head<2>());
       if (std::abs(area) < 1e-12) continue;  // vertical: no top of its own
       t.inverse_area = 1.0 / area;
+      t.z_min = std::min({t.a.z(), t.b.z(), t.c.z()});
+      t.z_max = std::max({t.a.z(), t.b.z(), t.c.z()});
       const auto id = static_cast<std::uint32_t>(facets_.size());
       facets_.push_back(t);
       const int x0 = clamp_x(std::min({t.a.x(), t.b.x(), t.c.x()})), x1 = clamp_x(std::max({t.a.x(), t.b.x(), t.c.x()}));
@@ -53,31 +56,46 @@ class ModelTops {
     }
     std::sort(entries.begin(), entries.end());
     start_.assign(static_cast<std::size_t>(nx_) * ny_ + 1, 0);
-    for (const auto& e : entries) ++start_[e.first + 1];
+    z_range_.assign(static_cast<std::size_t>(nx_) * ny_, {kInf, -kInf});
+    for (const auto& e : entries) {
+      ++start_[e.first + 1];
+      std::pair<double, double>& r = z_range_[e.first];
+      r = {std::min(r.first, facets_[e.second].z_min), std::max(r.second, facets_[e.second].z_max)};
+    }
     for (std::size_t k = 1; k < start_.size(); ++k) start_[k] += start_[k - 1];
     for (const auto& e : entries) ids_.push_back(e.second);
   }
 
-  // The lowest upward facet over 'xy' at or above 'z_from' (NaN: none).
-  double lowest_above(const Vec2& xy, double z_from) const {
+  // The lowest upward facet over 'xy' from 'z_from' up to 'z_to' (NaN: none). Most samples of
+  // a layer's paths lie in cells whose facets are all above or all below the slab: those cost
+  // one comparison.
+  double lowest_within(const Vec2& xy, double z_from, double z_to) const {
     const std::size_t k = cell(clamp_x(xy.x()), clamp_y(xy.y()));
-    double best = std::numeric_limits<double>::infinity();
+    if (z_range_[k].second < z_from || z_range_[k].first > z_to) return kNaN;
+    double best = z_to;
+    bool found = false;
     for (std::uint32_t e = start_[k]; e < start_[k + 1]; ++e) {
       const Facet& t = facets_[ids_[e]];
+      if (t.z_max < z_from || t.z_min > best) continue;
       const double l0 = cross(t.b, t.c, xy) * t.inverse_area, l1 = cross(t.c, t.a, xy) * t.inverse_area;
       const double l2 = 1.0 - l0 - l1;
       if (l0 < -1e-9 || l1 < -1e-9 || l2 < -1e-9) continue;
       const double z = l0 * t.a.z() + l1 * t.b.z() + l2 * t.c.z();
-      if (z >= z_from && z < best) best = z;
+      if (z >= z_from && z <= best) {
+        best = z;
+        found = true;
+      }
     }
-    return std::isinf(best) ? kNaN : best;
+    return found ? best : kNaN;
   }
 
  private:
   struct Facet {
     Vec3 a, b, c;
     double inverse_area = 0.0;
+    double z_min = 0.0, z_max = 0.0;
   };
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
   static double cross(const Vec3& o, const Vec3& u, const Vec2& v) {
     return (u.x() - o.x()) * (v.y() - o.y()) - (u.y() - o.y()) * (v.x() - o.x());
   }
@@ -90,6 +108,7 @@ class ModelTops {
   double cell_mm_ = 1.0;
   int nx_ = 1, ny_ = 1;
   std::vector<std::uint32_t> start_, ids_;
+  std::vector<std::pair<double, double>> z_range_;  // per cell: lowest and highest z of its facets
 };
 
 bool contours_role(const ZContouringOptions& o, ExtrusionRole role) {
@@ -116,8 +135,8 @@ PathSamples sample_path(const ExtrusionPath& path, const Layer& layer, double ne
   PathSamples s;
   const double low = layer.slice_z_mm;
   const auto add = [&](const Vec3& p) {
-    const double top = tops.lowest_above(p.head<2>(), low - 1e-6);
-    const bool moves = !std::isnan(top) && top <= next_cut_mm + 1e-9 && std::abs(top - p.z()) > kMovedMm;
+    const double top = tops.lowest_within(p.head<2>(), low - 1e-6, next_cut_mm + 1e-9);
+    const bool moves = !std::isnan(top) && std::abs(top - p.z()) > kMovedMm;
     s.points.emplace_back(p.x(), p.y(), moves ? std::max(top, low) : p.z());
     s.moved.push_back(moves ? 1 : 0);
     s.moved_count += moves ? 1 : 0;
