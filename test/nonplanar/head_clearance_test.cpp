@@ -166,7 +166,9 @@ TEST(NonplanarHeadClearance, NoNonplanarPointHasEarlierPlanarMaterialInsideItsHe
 // Reads 'gcode' back; every travel, sampled every 0.1 mm, must stay above the extrusions
 // printed before it within 0.2 mm in XY. Its two ends are left out: the nozzle sits there
 // anyway, at the end of one path and the start of the next. Returns the violations and
-// describes the worst.
+// describes the worst. A move straight up or down is left out too: its lower end is where the
+// nozzle prints, so it stands no deeper in the beads beside it than while printing there (a
+// contoured bead of the same layer may rise beside a planar one by up to half a layer).
 std::size_t travels_through_material(const std::string& gcode, std::string& worst) {
   const double radius_mm = 0.2, tolerance_mm = 0.02;
   HeightGrid printed(0.25);
@@ -177,7 +179,7 @@ std::size_t travels_through_material(const std::string& gcode, std::string& wors
       printed.add_segment(m.from, m.to, 0.1);
       continue;
     }
-    if (!m.is_travel) continue;
+    if (!m.is_travel || (m.to - m.from).head<2>().norm() < 1e-6) continue;
     const int steps = std::max(1, static_cast<int>(std::ceil(m.length_mm() / 0.1)));
     bool hit = false;
     for (int k = 1; k < steps; ++k) {

@@ -204,6 +204,8 @@ TEST(NonplanarShellGeometry, RampsUpToTheLimitPrintNonplanarAndSteeperOnesPlanar
   // ramps with its heater block, as it would on the printer.
   PrintConfig config;  // nonplanar_max_angle_deg = 20
   config.collision_model = CollisionModel::Cone;
+  // Z contouring follows any slope within a layer's slab: the limit is the shells' alone.
+  config.z_contouring = false;
   for (int angle = 5; angle <= 40; angle += 5) {
     SCOPED_TRACE("ramp of " + std::to_string(angle) + " degrees");
     const Slicer slicer(config);

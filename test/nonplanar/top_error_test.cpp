@@ -129,6 +129,7 @@ std::vector<TopCase> top_cases() {
 TEST(NonplanarTopError, PrintedTopFollowsTheModelTopFarCloserThanPlanarStairSteps) {
   PrintConfig nonplanar_config, planar_config;
   planar_config.nonplanar_layers = false;
+  planar_config.z_contouring = false;  // the stair steps themselves
   for (const TopCase& m : top_cases()) {
     SCOPED_TRACE(m.name);
     const TriangleMesh mesh = placed(m.mesh, nonplanar_config);

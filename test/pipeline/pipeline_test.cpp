@@ -40,16 +40,30 @@ Sliced slice(const TriangleMesh& mesh, const PrintConfig& config) {
 
 double filament_area(const PrintConfig& c) { return M_PI * std::pow(c.filament_diameter_mm / 2, 2); }
 
+// Planar tops end at the part's height; Z contouring puts the top paths onto the model's top,
+// which under a pole or beside a sloped edge lies below it, never above, and within the top
+// layer's half.
 TEST(Pipeline, MaximumZOfTheGcodeEqualsThePartHeight) {
   for (const TriangleMesh& mesh : {models::make_box(Vec3(20, 20, 20)), models::make_quarter_sphere(40.0, 3800),
                                    models::make_tilted_box(40.0, 10.0, 5.0)}) {
-    const Sliced s = slice(mesh, test_config());
-    double max_z = 0.0;
-    for (const GcodeMove& m : s.parsed.moves) {
-      if (m.is_extrusion) max_z = std::max(max_z, m.to.z());
+    for (bool contoured : {false, true}) {
+      SCOPED_TRACE(contoured ? "contoured" : "planar");
+      PrintConfig config = test_config();
+      config.z_contouring = contoured;
+      const Sliced s = slice(mesh, config);
+      double max_z = 0.0;
+      for (const GcodeMove& m : s.parsed.moves) {
+        if (m.is_extrusion) max_z = std::max(max_z, m.to.z());
+      }
+      const double part_top = s.result.part_bounds.max.z();
+      if (contoured) {
+        EXPECT_LE(max_z, part_top + 1e-3);
+        EXPECT_GE(max_z, part_top - 0.5 * config.layer_height_mm);
+      } else {
+        EXPECT_NEAR(max_z, part_top, 1e-3);
+      }
+      EXPECT_EQ(s.parsed.layer_count, static_cast<int>(s.result.layers.size()));
     }
-    EXPECT_NEAR(max_z, s.result.part_bounds.max.z(), 1e-3);
-    EXPECT_EQ(s.parsed.layer_count, static_cast<int>(s.result.layers.size()));
   }
 }
 

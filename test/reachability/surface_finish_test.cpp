@@ -76,7 +76,7 @@ std::vector<Part> contouring_parts() {
 TEST(ZContouring, HalvesThePlanarTopErrorWithoutCollisionsAndKeepsTheExtrusion) {
   for (const Part& part : contouring_parts()) {
     SCOPED_TRACE(part.name);
-    const PrintConfig planar = shipped_profile("generic_marlin", {{"nonplanar_layers", "false"}});
+    const PrintConfig planar = shipped_profile("generic_marlin", {{"nonplanar_layers", "false"}, {"z_contouring", "false"}});
     const PrintConfig contoured = shipped_profile(
         "generic_marlin", {{"nonplanar_layers", part.nonplanar ? "true" : "false"}, {"z_contouring", "true"}});
     const Sliced flat = slice_and_measure(part.mesh, planar, 35.0);
@@ -95,7 +95,7 @@ TEST(ZContouring, HalvesThePlanarTopErrorWithoutCollisionsAndKeepsTheExtrusion) 
     EXPECT_NEAR(smooth.filament_mm, flat.filament_mm, 0.03 * flat.filament_mm) << "total extrusion";
     if (part.nonplanar) {
       // The band the clipped surface leaves beside the post is what contouring adds there.
-      const Sliced shells = slice_and_measure(part.mesh, shipped_profile("generic_marlin"), 35.0);
+      const Sliced shells = slice_and_measure(part.mesh, shipped_profile("generic_marlin", {{"z_contouring", "false"}}), 35.0);
       std::cout << "[ measured ] " << part.name << ": nonplanar shells alone " << shells.judgement.upward_path_top.mean_mm
                 << " mm" << shells.notes << "\n";
       ASSERT_NE(shells.notes.find("clipped"), std::string::npos) << "the post must clip the surface" << shells.notes;
