@@ -327,6 +327,34 @@ void split_near_corners(ExtrusionPath& path, double tip_mm) {
   path.bead_heights_mm = std::move(beads);
 }
 
+// The flat tip stands on the bead within half a tip of its centre: it never needs to ride higher
+// than the path rises or falls there. On an even slope that is more than half a tip x sin; a short
+// steep step (where a contoured path leaves the model's top and goes back to its plane) rises far
+// less than its slope would ask for.
+void cap_by_rise_within(const std::vector<Vec3>& points, double half_tip_mm, std::vector<double>& lift) {
+  std::vector<double> along(points.size(), 0.0);  // XY length along the path
+  for (std::size_t i = 1; i < points.size(); ++i)
+    along[i] = along[i - 1] + (points[i] - points[i - 1]).head<2>().norm();
+  const auto z_at = [&](double s) {  // the path's z at length 's' (clamped to its ends)
+    const std::size_t j = std::upper_bound(along.begin(), along.end(), s) - along.begin();
+    if (j == 0) return points.front().z();
+    if (j >= points.size()) return points.back().z();
+    const double span = along[j] - along[j - 1];
+    const double t = span > 0.0 ? (s - along[j - 1]) / span : 1.0;
+    return points[j - 1].z() + t * (points[j].z() - points[j - 1].z());
+  };
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    double rise = std::max(std::abs(z_at(along[i] - half_tip_mm) - points[i].z()),
+                           std::abs(z_at(along[i] + half_tip_mm) - points[i].z()));
+    // The points in between can stand higher or lower than the two ends of the reach.
+    for (std::size_t j = i; j-- > 0 && along[i] - along[j] < half_tip_mm;)
+      rise = std::max(rise, std::abs(points[j].z() - points[i].z()));
+    for (std::size_t j = i + 1; j < points.size() && along[j] - along[i] < half_tip_mm; ++j)
+      rise = std::max(rise, std::abs(points[j].z() - points[i].z()));
+    lift[i] = std::min(lift[i], rise);
+  }
+}
+
 }  // namespace
 
 void compensate_nozzle_slope(std::vector<LayerToolpaths>& toolpaths, double tip_diameter_mm) {
@@ -350,6 +378,7 @@ void compensate_nozzle_slope(std::vector<LayerToolpaths>& toolpaths, double tip_
         const double after = i + 1 < path.points.size() ? sin_slope[i] : 0.0;
         lift[i] = half_tip * std::max(before, after);
       }
+      cap_by_rise_within(path.points, half_tip, lift);
       for (std::size_t i = 0; i < path.points.size(); ++i) path.points[i].z() += lift[i];
     }
   }

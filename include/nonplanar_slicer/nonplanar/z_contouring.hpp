@@ -48,7 +48,8 @@ ZContouringReport contour_top_paths(const TriangleMesh& mesh, const std::vector<
 // Raises every point of the paths whose z changes (nonplanar shells, contoured tops) by
 // tip_diameter_mm / 2 * sin(theta), theta the steepest slope along the path at the point (of
 // the segments meeting there), so the flat tip of the nozzle rides on the bead instead of
-// cutting into it. The beads stay as they were: paths without per-point bead heights get them
+// cutting into it; never higher than the path rises or falls within half the tip of the point
+// (a short step is no slope). The beads stay as they were: paths without per-point bead heights get them
 // (height_mm), so their flow is that of the bead, not of the higher nozzle.
 void compensate_nozzle_slope(std::vector<LayerToolpaths>& toolpaths, double tip_diameter_mm);
 
