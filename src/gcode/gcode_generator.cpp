@@ -424,9 +424,9 @@ class GcodeGeneration {
   int fan_percent_ = -1;       // -1: not set yet
 };
 
-// Travels only ever go below the layer's height towards a nonplanar path, or down to the
-// first layer of the next part of a sequential print (a layer lower than one before it), so
-// none goes lower than the lowest such point; material under it cannot be in the way.
+// Travels only ever go below the layer's height towards a nonplanar or contoured path, or down
+// to the first layer of the next part of a sequential print (a layer lower than one before it),
+// so none goes lower than the lowest such point; material under it cannot be in the way.
 double lowest_travel_z(const std::vector<LayerToolpaths>& layers) {
   double lowest = std::numeric_limits<double>::infinity();
   double highest_layer = -std::numeric_limits<double>::infinity();
@@ -434,7 +434,7 @@ double lowest_travel_z(const std::vector<LayerToolpaths>& layers) {
     if (layer.z_mm < highest_layer) lowest = std::min(lowest, layer.z_mm - layer.height_mm);
     highest_layer = std::max(highest_layer, layer.z_mm);
     for (const ExtrusionPath& path : layer.paths) {
-      if (!path.nonplanar) continue;
+      if (!path.nonplanar && !path.contoured) continue;
       for (const Vec3& p : path.points) lowest = std::min(lowest, p.z());
     }
   }
