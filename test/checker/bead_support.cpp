@@ -33,7 +33,7 @@ class BeadReplay {
       Worst drop, z_gap, xy_gap;
       for (int k = 0; k < steps; ++k) {
         const Vec3 p = m.from + (m.to - m.from) * ((k + 0.5) / steps);
-        const double height = bead_height(m, p.z());
+        const double height = bead_height(m, p.z(), kind);
         if (kind == BeadKind::Wall) {
           ++report.wall_samples;
           judge_wall(p, height, 0.5 * m.width_mm, drop);
@@ -42,7 +42,7 @@ class BeadReplay {
         judge_gaps(p, height, 0.5 * m.width_mm, kind == BeadKind::Support, z_gap, xy_gap);
       }
       if (kind == BeadKind::Support) {
-        const double height = bead_height(m, m.to.z());
+        const double height = bead_height(m, m.to.z(), kind);
         report.support_mm3 += m.width_mm * height * (m.to - m.from).head<2>().norm();
       }
       record(drop, m, role, report.unsupported_walls);
@@ -55,8 +55,13 @@ class BeadReplay {
  private:
   static constexpr float kNone = -1e30f;
 
-  // The bead's height as the G-code says (;HEIGHT:), else from the layer plan.
-  double bead_height(const Move& m, double z) const {
+  // The bead's height at 'z' as the G-code says (;HEIGHT:), else from the layer plan. A part's
+  // bead of a planar layer that leaves the layer's top plane (Z contouring moves it by up to half
+  // a layer) still fills down to the layer's bottom: its height is the nozzle's above that.
+  double bead_height(const Move& m, double z, BeadKind kind) const {
+    if (kind != BeadKind::Support && m.surface < 0 && m.layer_height_mm > 0.0 &&
+        std::abs(z - m.layer_z_mm) <= 0.5 * m.layer_height_mm + o_.tolerance_mm)
+      return z - (m.layer_z_mm - m.layer_height_mm);
     if (m.height_mm > 0.0) return m.height_mm;
     return z <= o_.first_layer_height_mm + 1e-6 ? o_.first_layer_height_mm : o_.layer_height_mm;
   }

@@ -92,12 +92,16 @@ TEST(ZContouring, HalvesThePlanarTopErrorWithoutCollisionsAndKeepsTheExtrusion) 
     EXPECT_LE(c.upward_path_top.mean_mm, 0.5 * f.upward_path_top.mean_mm)
         << "mean top error of the contoured slice against the planar one";
     EXPECT_TRUE(c.collisions.empty()) << c.collisions.size() << " collisions, first: " << c.collisions.front().describe();
-    EXPECT_NEAR(smooth.filament_mm, flat.filament_mm, 0.03 * flat.filament_mm) << "total extrusion";
-    if (part.nonplanar) {
-      // The band the clipped surface leaves beside the post is what contouring adds there.
+    if (!part.nonplanar) {
+      EXPECT_NEAR(smooth.filament_mm, flat.filament_mm, 0.03 * flat.filament_mm) << "total extrusion";
+    } else {
+      // The band the clipped surface leaves beside the post is what contouring adds there. The
+      // extrusion is held against the same nonplanar slice uncontoured (the stack itself prints
+      // more than the planar slice: solid under the walls stepping up beneath it).
       const Sliced shells = slice_and_measure(part.mesh, shipped_profile("generic_marlin", {{"z_contouring", "false"}}), 35.0);
       std::cout << "[ measured ] " << part.name << ": nonplanar shells alone " << shells.judgement.upward_path_top.mean_mm
-                << " mm" << shells.notes << "\n";
+                << " mm, filament " << shells.filament_mm << " mm" << shells.notes << "\n";
+      EXPECT_NEAR(smooth.filament_mm, shells.filament_mm, 0.03 * shells.filament_mm) << "total extrusion";
       ASSERT_NE(shells.notes.find("clipped"), std::string::npos) << "the post must clip the surface" << shells.notes;
       EXPECT_LT(c.upward_path_top.mean_mm, 0.5 * shells.judgement.upward_path_top.mean_mm)
           << "contouring the band beside the post against the clipped nonplanar shells alone";
