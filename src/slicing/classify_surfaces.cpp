@@ -39,11 +39,10 @@ std::vector<LayerSurfaces> classify_surfaces(const std::vector<ExPolygons>& slic
       if (i < covered.size() && !covered[i].empty()) {
         raw_top[i] = diff_ex(raw_top[i], covered[i]);
         // Under a stack the layers step up without tops, so the walls of the layer above stand
-        // on this layer's fill where the step is wider than the walls: that fill is solid. Not
-        // only inside 'covered': the walls beside a surface's clipped parts step up with it.
+        // on this layer's fill where the step is wider than the walls: that fill is solid.
         if (i + 1 < n) {
           const ExPolygons walls_above = diff_ex(slices[i + 1], fill_areas[i + 1]);
-          under_walls[i] = drop_slivers(intersection_ex(walls_above, fill_areas[i]));
+          under_walls[i] = drop_slivers(intersection_ex(intersection_ex(walls_above, fill_areas[i]), covered[i]));
         }
       }
       top[i] = drop_slivers(intersection_ex(raw_top[i], fill_areas[i]));

@@ -35,8 +35,8 @@ struct ClassifyOptions {
 // has none (the first layer is all bottom), internal solid where a top lies within
 // top_solid_layers above or a bottom within bottom_solid_layers below, the rest sparse.
 // Tops inside 'covered' (per layer, may be empty) lie under a nonplanar stack: they are no tops
-// and grow no shells; in such a layer the fill under the walls of the layer above is internal
-// solid (the layers step up under the stack, and those walls would stand on sparse infill).
+// and grow no shells; there, the fill under the walls of the layer above is internal solid (the
+// layers step up under the stack, and those walls would stand on sparse infill).
 std::vector<LayerSurfaces> classify_surfaces(const std::vector<ExPolygons>& slices,
                                              const std::vector<ExPolygons>& fill_areas,
                                              const ClassifyOptions& options,
