@@ -181,7 +181,7 @@ void expect_volumes_close(double infill_density_percent, double tolerance, const
 // At 20 % infill the planar slice prints each shallow step's top as walls with a gap beside
 // them, where the nonplanar stack prints a whole solid top shell (2-7 % more), and the layers
 // stepping up under the stack print solid infill under the walls of the layer above, which
-// would stand on sparse infill (2-6 % more; 4.7-13.3 % in all on these four). Gross double or
+// would stand on sparse infill (2-5 % more; 4.6-12.4 % in all on these four). Gross double or
 // missing material would show far above that, and the 100 % test below holds it to 5 %.
 TEST(NonplanarTopError, SparseNonplanarSliceExtrudesWithinFifteenPercentOfThePlanarSlice) {
   expect_volumes_close(PrintConfig().infill_density_percent, 0.15, "");

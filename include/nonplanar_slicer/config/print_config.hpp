@@ -165,7 +165,9 @@ struct PrintConfig {
   // no nonplanar shell move in z, within their layer's slab, onto the model's top above them
   // wherever the head clears what was printed before; layers starting below
   // z_contouring_min_z_mm stay flat (the first layer always does).
-  bool z_contouring = true;
+  // Off by default until it is cheap enough: on the 1,000,000-facet quarter sphere it doubles the
+  // planar slice's time and adds 100 MiB (bench/planar_vs_cura).
+  bool z_contouring = false;
   double z_contouring_min_z_mm = 0.0;
   bool z_contouring_top_solid_infill = true;
   bool z_contouring_external_perimeter = true;
