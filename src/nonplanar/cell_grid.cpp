@@ -1,4 +1,4 @@
-// Scanline rasterisation of ExPolygons onto the reachability grid, and back to polygons.
+// The reachability grid over a part, scanline rasterisation of ExPolygons onto it, and back to polygons.
 #include "nonplanar_slicer/nonplanar/cell_grid.hpp"
 
 #include <algorithm>
@@ -7,6 +7,18 @@
 #include "nonplanar_slicer/geometry/polygon_ops.hpp"
 
 namespace nps {
+
+CellGrid grid_over(const TriangleMesh& mesh, double cell_mm) {
+  constexpr double margin_mm = 1.0;
+  const BoundingBox3 b = mesh.bounds();
+  CellGrid grid;
+  grid.cell_mm = cell_mm;
+  grid.origin = b.min.head<2>() - Vec2::Constant(margin_mm);
+  const Vec2 size = b.max.head<2>() + Vec2::Constant(margin_mm) - grid.origin;
+  grid.columns = std::max(1, static_cast<int>(std::ceil(size.x() / cell_mm)));
+  grid.rows = std::max(1, static_cast<int>(std::ceil(size.y() / cell_mm)));
+  return grid;
+}
 
 std::vector<CellRun> rasterize(const CellGrid& grid, const ExPolygons& areas) {
   // Crossings of every edge with the rows' centre lines, bucketed by row.

@@ -16,8 +16,6 @@
 namespace nps {
 namespace {
 
-// Material beyond the part's bounds does not exist; a margin keeps the border cells honest.
-constexpr double kGridMarginMm = 1.0;
 // How far the slices may stand out of a surface's projection by rounding (the old cone check's
 // border tolerance).
 constexpr double kBorderToleranceMm = 0.1;
@@ -44,17 +42,6 @@ struct ShellEvent {
   int surface;  // index into the SurfaceCells
   int shell;
 };
-
-CellGrid grid_over(const TriangleMesh& mesh, double cell_mm) {
-  const BoundingBox3 b = mesh.bounds();
-  CellGrid grid;
-  grid.cell_mm = cell_mm;
-  grid.origin = b.min.head<2>() - Vec2::Constant(kGridMarginMm);
-  const Vec2 size = b.max.head<2>() + Vec2::Constant(kGridMarginMm) - grid.origin;
-  grid.columns = std::max(1, static_cast<int>(std::ceil(size.x() / cell_mm)));
-  grid.rows = std::max(1, static_cast<int>(std::ceil(size.y() / cell_mm)));
-  return grid;
-}
 
 int home_layer(const std::vector<Layer>& layers, double z_max) {
   int home = 0;

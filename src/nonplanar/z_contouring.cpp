@@ -18,8 +18,6 @@ namespace nps {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-// Material beyond the part's bounds does not exist; a margin keeps the border cells honest.
-constexpr double kGridMarginMm = 1.0;
 // A sample that moves less than this is planar (G-code has micrometres).
 constexpr double kMovedMm = 5e-4;
 // Cells of the material grid when no head gives its own.
@@ -200,17 +198,6 @@ class PrintedSoFar {
  private:
   MaterialHeights material_;
 };
-
-CellGrid grid_over(const TriangleMesh& mesh, double cell_mm) {
-  const BoundingBox3 b = mesh.bounds();
-  CellGrid grid;
-  grid.cell_mm = cell_mm;
-  grid.origin = b.min.head<2>() - Vec2::Constant(kGridMarginMm);
-  const Vec2 size = b.max.head<2>() + Vec2::Constant(kGridMarginMm) - grid.origin;
-  grid.columns = std::max(1, static_cast<int>(std::ceil(size.x() / cell_mm)));
-  grid.rows = std::max(1, static_cast<int>(std::ceil(size.y() / cell_mm)));
-  return grid;
-}
 
 // Samples the head would meet at their moved height go back to the plane.
 std::size_t drop_blocked(std::vector<PathSamples>& layer_samples, PrintedSoFar& printed, const HeadBlocks& head) {

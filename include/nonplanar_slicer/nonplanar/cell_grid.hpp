@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "nonplanar_slicer/geometry/polygon.hpp"
+#include "nonplanar_slicer/geometry/triangle_mesh.hpp"
 
 namespace nps {
 
@@ -18,6 +19,10 @@ struct CellGrid {
   Vec2 centre(int x, int y) const { return origin + Vec2(x + 0.5, y + 0.5) * cell_mm; }
   Vec2 centre(std::size_t i) const { return centre(static_cast<int>(i % columns), static_cast<int>(i / columns)); }
 };
+
+// A grid of 'cell_mm' cells over the mesh's footprint and a millimetre around it (material
+// beyond the part's bounds does not exist; the margin keeps the border cells honest).
+CellGrid grid_over(const TriangleMesh& mesh, double cell_mm);
 
 // Cells x0..x1 (inclusive) of row y.
 struct CellRun {
