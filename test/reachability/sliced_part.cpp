@@ -15,6 +15,11 @@ PrintConfig shipped_profile(const std::string& name,
 }
 
 SlicedPart slice_and_judge(const TriangleMesh& mesh, const PrintConfig& config, bool with_reachability) {
+  return slice_and_judge(mesh, config, with_reachability, options_from(config));
+}
+
+SlicedPart slice_and_judge(const TriangleMesh& mesh, const PrintConfig& config, bool with_reachability,
+                           const CheckOptions& options) {
   const Slicer slicer(config);
   SliceResult result = slicer.plan(mesh);
   std::ostringstream gcode;
@@ -26,7 +31,7 @@ SlicedPart slice_and_judge(const TriangleMesh& mesh, const PrintConfig& config, 
       part.slicer_report += "\n    slicer: " + std::string(verdict_name(s.verdict)) + ": " + s.reason;
   TriangleMesh placed = mesh;
   place_part(placed, config);
-  part.judgement = judge(placed, part.gcode, options_from(config), with_reachability);
+  part.judgement = judge(placed, part.gcode, options, with_reachability);
   return part;
 }
 

@@ -22,7 +22,9 @@ struct SlicedPart {
 };
 
 // Places and slices 'mesh' with 'config', writes its G-code and judges it (with the brute-force
-// reachability when 'with_reachability').
+// reachability when 'with_reachability'), by 'options' or else by options_from(config).
 SlicedPart slice_and_judge(const TriangleMesh& mesh, const PrintConfig& config, bool with_reachability);
+SlicedPart slice_and_judge(const TriangleMesh& mesh, const PrintConfig& config, bool with_reachability,
+                           const CheckOptions& options);
 
 }  // namespace nps::check

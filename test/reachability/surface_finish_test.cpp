@@ -24,26 +24,19 @@ struct Sliced {
   std::string gcode;
   Judgement judgement;
   double filament_mm = 0.0;  // E of every extrusion, read back by the checker's reader
-  std::string notes;         // the slicer's
+  std::string notes;         // the slicer's verdicts on the candidate surfaces
 };
 
 // Slices 'mesh' with 'config' and judges it; the top error counts every upward facet up to
 // 'upward_deg' (the nonplanar angle of the profile would leave the steeper parts out).
 Sliced slice_and_measure(const TriangleMesh& mesh, const PrintConfig& config, double upward_deg) {
-  const Slicer slicer(config);
-  SliceResult result = slicer.plan(mesh);
-  std::ostringstream out;
-  slicer.write_gcode(result, out);
-  Sliced s;
-  s.gcode = out.str();
-  for (const std::string& note : result.notes) s.notes += "\n    slicer: " + note;
-  for (const NonplanarSurface& surface : result.surfaces)
-    s.notes += "\n    surface " + std::to_string(surface.id) + ": " + verdict_name(surface.verdict) + ": " + surface.reason;
-  TriangleMesh placed = mesh;
-  place_part(placed, config);
   CheckOptions options = options_from(config);
   options.surfaces.max_angle_deg = upward_deg;
-  s.judgement = judge(placed, s.gcode, options, false);
+  SlicedPart part = slice_and_judge(mesh, config, false, options);
+  Sliced s;
+  s.gcode = std::move(part.gcode);
+  s.judgement = std::move(part.judgement);
+  s.notes = std::move(part.slicer_report);
   for (const Move& m : read_moves(s.gcode, config.extrusion_width_mm).moves)
     if (m.extrusion) s.filament_mm += m.filament_mm;
   return s;
