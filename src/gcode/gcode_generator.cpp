@@ -11,6 +11,7 @@
 #include "nonplanar_slicer/config/option_table.hpp"
 #include "nonplanar_slicer/gcode/gcode_reader.hpp"
 #include "nonplanar_slicer/gcode/gcode_writer.hpp"
+#include "head_rings.hpp"
 #include "nonplanar_slicer/gcode/layer_cooling.hpp"
 #include "nonplanar_slicer/gcode/printed_height_map.hpp"
 #include "nonplanar_slicer/gcode/print_time_estimator.hpp"
@@ -66,35 +67,6 @@ bool has_command(const std::string& gcode, std::initializer_list<const char*> co
     }
   }
   return false;
-}
-
-// A ring of the head around the nozzle: within 'radius_mm' of the tip (and beyond the ring
-// before), no part of the head is lower than 'lowest_mm' above the tip.
-struct HeadRing {
-  double radius_mm;
-  double lowest_mm;
-};
-
-// The head's rings of doubling radius from 1 mm, each one cell wider on both sides (material
-// and head are known to a cell); none without a head.
-std::vector<HeadRing> head_rings(const HeadUnderside* head) {
-  std::vector<HeadRing> rings;
-  if (!head) return rings;
-  const double cell = head->cell_mm();
-  const double reach = head->reach_cells() * cell;
-  for (double inner = 0.0, outer = 1.0; inner < reach + cell; inner = outer, outer *= 2.0) {
-    float lowest = HeadUnderside::kNone;
-    const int r = std::min(head->radius_cells(), static_cast<int>(std::ceil(outer / cell)) + 1);
-    // In cells, squared: inner - 1 <= |d| <= outer + 1.
-    const double near = std::max(0.0, inner / cell - 1.0), far = outer / cell + 1.0;
-    for (int dy = -r; dy <= r; ++dy)
-      for (int dx = -r; dx <= r; ++dx) {
-        const double d2 = static_cast<double>(dx) * dx + static_cast<double>(dy) * dy;
-        if (d2 >= near * near && d2 <= far * far) lowest = std::min(lowest, head->lowest(dx, dy));
-      }
-    if (lowest != HeadUnderside::kNone) rings.push_back({outer + cell, lowest});
-  }
-  return rings;
 }
 
 // Where a travel goes: straight to its target, or up to 'cruise_z' (before the retract lift),
