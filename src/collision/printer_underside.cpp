@@ -2,6 +2,7 @@
 #include "nonplanar_slicer/collision/printer_underside.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "nonplanar_slicer/collision/fcl_geometry.hpp"
 #include "shape_underside.hpp"
@@ -36,17 +37,29 @@ double LowPrinterShapes::reach_mm() const {
   return reach;
 }
 
+OffsetBox LowPrinterShapes::offset_box(double cell_mm) const {
+  // Offset cells are centred on multiples of the cell size.
+  const auto offset = [&](double mm) { return static_cast<int>(std::floor(mm / cell_mm + 0.5)); };
+  OffsetBox box;
+  for (const Shape& shape : shapes_) {
+    const fcl::AABBd placed = placed_box(*shape.object);
+    box = box.united({offset(placed.min_.x()), offset(placed.max_.x()), offset(placed.min_.y()), offset(placed.max_.y())});
+  }
+  return box;
+}
+
 void LowPrinterShapes::add_to(HeadUnderside& head) const {
   const double cell = head.cell_mm();
+  const OffsetBox& box = head.box();
   // Offset cells are centred on multiples of the cell size.
-  const Vec2 min_xy = Vec2::Constant(-(head.radius_cells() + 0.5) * cell);
+  const Vec2 min_xy = (Vec2(box.x0, box.y0) - Vec2::Constant(0.5)) * cell;
   for (const Shape& shape : shapes_) {
-    CellPatch patch = lowest_over_cells(*shape.object, min_xy, cell, head.side(), head.side());
+    CellPatch patch = lowest_over_cells(*shape.object, min_xy, cell, box.columns(), box.rows());
     if (placed_box(*shape.object).min_.z() > clearance_mm_) {
       for (double& z : patch.lowest) z -= clearance_mm_;
       for (double& z : patch.at_centre) z -= clearance_mm_;
     }
-    head.add_part("link '" + shape.link->name + "'", patch.c0, patch.r0, patch.columns, patch.rows, patch.lowest,
+    head.add_part("link '" + shape.link->name + "'", box.x0 + patch.c0, box.y0 + patch.r0, patch.columns, patch.rows, patch.lowest,
                   patch.at_centre);
   }
 }

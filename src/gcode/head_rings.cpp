@@ -13,7 +13,7 @@ std::vector<HeadRing> head_rings(const HeadUnderside* head) {
   const double reach = head->reach_cells() * cell;
   for (double inner = 0.0, outer = 1.0; inner < reach + cell; inner = outer, outer *= 2.0) {
     float lowest = HeadUnderside::kNone;
-    const int r = std::min(head->radius_cells(), static_cast<int>(std::ceil(outer / cell)) + 1);
+    const int r = std::min(head->box().extent(), static_cast<int>(std::ceil(outer / cell)) + 1);
     // In cells, squared: inner - 1 <= |d| <= outer + 1.
     const double near = std::max(0.0, inner / cell - 1.0), far = outer / cell + 1.0;
     for (int dy = -r; dy <= r; ++dy)

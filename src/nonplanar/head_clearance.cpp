@@ -15,10 +15,9 @@ int floor_div(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 }  // namespace
 
 HeadBlocks::HeadBlocks(const HeadUnderside& head) : head_(head) {
-  const int r = head.radius_cells();
-  const int first = floor_div(-r, kBlock) * kBlock;
-  for (int dy0 = first; dy0 <= r; dy0 += kBlock)
-    for (int dx0 = first; dx0 <= r; dx0 += kBlock) {
+  const OffsetBox& box = head.box();
+  for (int dy0 = floor_div(box.y0, kBlock) * kBlock; dy0 <= box.y1; dy0 += kBlock)
+    for (int dx0 = floor_div(box.x0, kBlock) * kBlock; dx0 <= box.x1; dx0 += kBlock) {
       float lowest = HeadUnderside::kNone;
       for (int dy = dy0; dy < dy0 + kBlock; ++dy)
         for (int dx = dx0; dx < dx0 + kBlock; ++dx) lowest = std::min(lowest, head.lowest(dx, dy));
@@ -31,14 +30,14 @@ HeadBlocks::HeadBlocks(const HeadUnderside& head) : head_(head) {
 }
 
 HeadReach::HeadReach(const HeadUnderside& head)
-    : lowest_beyond_(static_cast<std::size_t>(head.radius_cells()) + 1, HeadUnderside::kNone) {
-  const int r = head.radius_cells();
-  for (int dy = -r; dy <= r; ++dy)
-    for (int dx = -r; dx <= r; ++dx) {
+    : lowest_beyond_(static_cast<std::size_t>(std::max(0, head.box().extent())) + 1, HeadUnderside::kNone) {
+  const OffsetBox& box = head.box();
+  for (int dy = box.y0; dy <= box.y1; ++dy)
+    for (int dx = box.x0; dx <= box.x1; ++dx) {
       float& low = lowest_beyond_[static_cast<std::size_t>(std::max(std::abs(dx), std::abs(dy)))];
       low = std::min(low, head.lowest(dx, dy));
     }
-  for (int c = r - 1; c >= 0; --c)
+  for (int c = static_cast<int>(lowest_beyond_.size()) - 2; c >= 0; --c)
     lowest_beyond_[static_cast<std::size_t>(c)] =
         std::min(lowest_beyond_[static_cast<std::size_t>(c)], lowest_beyond_[static_cast<std::size_t>(c) + 1]);
 }
@@ -129,9 +128,9 @@ void find_head_hits(const MaterialHeights& material, const HeadBlocks& head, con
       const float top = material.max_of_2x2(block.first + b.dx0 / B, block.second + b.dy0 / B);
       if (top - b.lowest <= block_tip) continue;
       // The head block's offsets that lie on the underside's grid.
-      const int r = under.radius_cells();
-      const int dy_first = std::max(b.dy0, -r), dy_last = std::min(b.dy0 + B - 1, r);
-      const int dx_first = std::max(b.dx0, -r), dx_last = std::min(b.dx0 + B - 1, r);
+      const OffsetBox& box = under.box();
+      const int dy_first = std::max(b.dy0, box.y0), dy_last = std::min(b.dy0 + B - 1, box.y1);
+      const int dx_first = std::max(b.dx0, box.x0), dx_last = std::min(b.dx0 + B - 1, box.x1);
       for (std::size_t k = 0; k < open.size();) {
         const std::size_t i = static_cast<std::size_t>(open[k]);
         const int px = points[i] % grid.columns, py = points[i] / grid.columns;
@@ -140,7 +139,7 @@ void find_head_hits(const MaterialHeights& material, const HeadBlocks& head, con
         const int x_first = std::max(dx_first, -px), x_last = std::min(dx_last, grid.columns - 1 - px);
         int part = -1;
         for (int dy = std::max(dy_first, -py); dy <= std::min(dy_last, grid.rows - 1 - py) && part < 0; ++dy) {
-          const float* u = under.lowest_row(dy) + r;      // at dx
+          const float* u = under.lowest_row(dy) - box.x0;  // at dx
           const float* h = &heights[grid.index(px, py + dy)];  // at dx
           // No early exit: the whole row is compared at once (vectorised), hits are rare.
           bool hit = false;

@@ -52,7 +52,11 @@ std::unique_ptr<HeadUnderside> make_head_underside(const PrintConfig& config, co
   // No offset longer than the part's diagonal can join two points of it.
   const double diagonal = std::hypot(size.x(), size.y());
   const int radius = static_cast<int>(std::ceil(std::min(reach, diagonal) / cell)) + 2;
-  auto head = std::make_unique<HeadUnderside>(cell, radius);
+  OffsetBox box;
+  if (cone)
+    box = cone_box(cell, config.printhead_cone_angle_deg, std::min(config.printhead_cone_height_mm, max_height));
+  if (link_shapes) box = box.united(link_shapes->offset_box(cell));
+  auto head = std::make_unique<HeadUnderside>(cell, box, OffsetBox::square(radius));
   double tip_radius = 2.0 * config.nozzle_diameter_mm;
   const double tip_height = config.collision_tip_clearance_mm;
   if (cone) {

@@ -35,6 +35,8 @@ class LowPrinterShapes {
 
   // How far from the tip, horizontally, the shapes reach (0 when there are none).
   double reach_mm() const;
+  // The offsets (cells of 'cell_mm' centred on its multiples) under the shapes' boxes.
+  OffsetBox offset_box(double cell_mm) const;
   // Adds every shape to 'head', one part per shape, named after its link.
   void add_to(HeadUnderside& head) const;
 
