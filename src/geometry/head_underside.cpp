@@ -103,43 +103,47 @@ HeadUnderside HeadUnderside::widened_by_one_cell() const {
     if (lowest_[i] <= tip_height_mm_ + 1e-6) smooth[part_[i]] = 1;
   // Each offset takes the lowest of itself and of its 8 neighbours that are not smooth; in two
   // passes of three: along rows ('rough': the lowest of the three not smooth), then down the
-  // columns (the offset itself or its row's rough, the rough rows above and below).
-  const auto rough_index = [&](int dx, int dy) {
-    return static_cast<std::size_t>(dy - out.y0) * static_cast<std::size_t>(out.columns()) +
-           static_cast<std::size_t>(dx - out.x0);
-  };
-  std::vector<float> rough(wide.lowest_.size(), kNone);
-  std::vector<std::uint8_t> rough_part(wide.lowest_.size(), 0);
-  for (int dy = std::max(out.y0, box_.y0); dy <= std::min(out.y1, box_.y1); ++dy)
+  // columns (the offset itself or its row's rough, the rough rows above and below). The rough
+  // rows are kept three at a time: fresh memory is what the widening costs most.
+  const auto columns = static_cast<std::size_t>(out.columns());
+  std::vector<float> rough(3 * columns);
+  std::vector<std::uint8_t> rough_part(3 * columns);
+  const auto slot = [&](int dy) { return static_cast<std::size_t>(dy - out.y0) % 3 * columns; };
+  const auto fill_rough = [&](int dy) {
+    float* row = &rough[slot(dy)];
+    std::uint8_t* row_part = &rough_part[slot(dy)];
+    std::fill(row, row + columns, kNone);
+    if (dy < box_.y0 || dy > box_.y1) return;
     for (int dx = out.x0; dx <= out.x1; ++dx) {
-      const std::size_t i = rough_index(dx, dy);
+      const auto i = static_cast<std::size_t>(dx - out.x0);
       for (int nx = std::max(box_.x0, dx - 1); nx <= std::min(box_.x1, dx + 1); ++nx) {
         const std::size_t j = index(nx, dy);
-        if (smooth[part_[j]] || !(lowest_[j] < rough[i])) continue;
-        rough[i] = lowest_[j];
-        rough_part[i] = part_[j];
+        if (smooth[part_[j]] || !(lowest_[j] < row[i])) continue;
+        row[i] = lowest_[j];
+        row_part[i] = part_[j];
       }
     }
-  for (int dy = out.y0; dy <= out.y1; ++dy)
+  };
+  fill_rough(out.y0);
+  for (int dy = out.y0; dy <= out.y1; ++dy) {
+    if (dy + 1 <= out.y1) fill_rough(dy + 1);
     for (int dx = out.x0; dx <= out.x1; ++dx) {
-      const std::size_t i = rough_index(dx, dy);
+      const auto c = static_cast<std::size_t>(dx - out.x0);
       float low = lowest(dx, dy);
       std::uint8_t part = box_.contains(dx, dy) ? part_[index(dx, dy)] : 0;
-      if (rough[i] < low) {
-        low = rough[i];
-        part = rough_part[i];
-      }
-      for (int ny : {dy - 1, dy + 1}) {
+      for (int ny : {dy, dy - 1, dy + 1}) {
         if (ny < out.y0 || ny > out.y1) continue;
-        const std::size_t j = rough_index(dx, ny);
+        const std::size_t j = slot(ny) + c;
         if (rough[j] < low) {
           low = rough[j];
           part = rough_part[j];
         }
       }
+      const std::size_t i = static_cast<std::size_t>(dy - out.y0) * columns + c;
       wide.lowest_[i] = low;
       wide.part_[i] = part;
     }
+  }
   if (tip_height_mm_ > 0.0) wide.set_tip_zone(tip_radius_mm_, tip_height_mm_);
   return wide;
 }

@@ -7,6 +7,10 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <memory>
+
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 #include "nonplanar_slicer/geometry/polygon_ops.hpp"
 #include "nonplanar_slicer/nonplanar/cell_grid.hpp"
@@ -102,14 +106,18 @@ class ReachabilityWalk {
     const double last_z = highest_surface + 1.5 * options.shell_height_mm;
     free_runs_.resize(layers.size());
     owned_cells_.resize(layers.size());
-    for (std::size_t j = 0; j < layers.size() && layers[j].slice_z_mm <= last_z + 1e-9; ++j) {
+    std::size_t walked = 0;
+    while (walked < layers.size() && layers[walked].slice_z_mm <= last_z + 1e-9) ++walked;
+    // Layers rasterised side by side; the buried cells joined in layer order after.
+    std::vector<std::vector<int>> buried(walked);
+    tbb::parallel_for(std::size_t(0), walked, [&](std::size_t j) {
       for (const CellRun& run : rasterize(grid, slices[j])) {
         const std::vector<int>& owned = owned_columns[static_cast<std::size_t>(run.y)];
         int start = run.x0;
         for (auto it = std::lower_bound(owned.begin(), owned.end(), run.x0); it != owned.end() && *it <= run.x1; ++it) {
           const std::size_t q = grid.index(*it, run.y);
           const double above = layers[j].slice_z_mm - cell_height(q);
-          if (above > 1e-6 && above <= 1.5 * options.shell_height_mm) buried_.push_back(static_cast<int>(q));
+          if (above > 1e-6 && above <= 1.5 * options.shell_height_mm) buried[j].push_back(static_cast<int>(q));
           if (!in_stack(q, layers[j].slice_z_mm, thickness)) continue;
           if (*it > start) free_runs_[j].push_back({run.y, start, *it - 1});
           owned_cells_[j].push_back(static_cast<int>(grid.index(*it, run.y)));
@@ -117,7 +125,8 @@ class ReachabilityWalk {
         }
         if (start <= run.x1) free_runs_[j].push_back({run.y, start, run.x1});
       }
-    }
+    });
+    for (const std::vector<int>& cells : buried) buried_.insert(buried_.end(), cells.begin(), cells.end());
     mark_buried();
     // The highest material can stand while layer j prints: its top, or a shell printed by then.
     ceiling_.resize(layers.size());
@@ -412,11 +421,19 @@ ReachabilityResult check_reachability(const TriangleMesh& mesh, const std::vecto
   }
   if (cells.empty()) return result;
   // The surface against itself: head and surface both at cell centres.
-  const HeadUnderside centred = head.at_centres();
-  const HeadBlocks blocks(centred);
-  const HeadUnderside wide = head.widened_by_one_cell();
-  const HeadBlocks wide_blocks(wide);
-  ReachabilityWalk walk(grid, layers, slices, cells, blocks, wide_blocks, options);
+  // The two heads are independent: prepared side by side.
+  std::unique_ptr<const HeadUnderside> centred, wide;
+  std::unique_ptr<const HeadBlocks> blocks, wide_blocks;
+  tbb::parallel_invoke(
+      [&] {
+        centred = std::make_unique<const HeadUnderside>(head.at_centres());
+        blocks = std::make_unique<const HeadBlocks>(*centred);
+      },
+      [&] {
+        wide = std::make_unique<const HeadUnderside>(head.widened_by_one_cell());
+        wide_blocks = std::make_unique<const HeadBlocks>(*wide);
+      });
+  ReachabilityWalk walk(grid, layers, slices, cells, *blocks, *wide_blocks, options);
   // Each pass only ever cuts, so the walk ends; it ends when a pass cuts nothing.
   do {
     ++result.passes;
