@@ -3,6 +3,8 @@
 
 #include <algorithm>
 
+#include <tbb/parallel_for.h>
+
 #include "nonplanar_slicer/geometry/polygon_ops.hpp"
 #include "nonplanar_slicer/slicing/slice_mesh.hpp"
 
@@ -39,29 +41,48 @@ RoomPlan make_room(const TriangleMesh& mesh, const std::vector<Layer>& layers,
   std::sort(planes.begin(), planes.end());
   planes.erase(std::unique(planes.begin(), planes.end()), planes.end());
   const std::vector<ExPolygons> raised_all = slice_mesh(mesh, planes);
+  // What each layer takes from each surface, in the surfaces' order: its stack ('cut'), or
+  // only its cover (the layer just under the affected ones may see the cut layer above it as
+  // a top). Layers are independent of each other: they are done side by side, each surface
+  // in order, as a walk through the surfaces one by one would.
+  struct Step {
+    std::size_t surface;
+    std::size_t piece;  // index into the surface's affected layers
+    bool cut;
+  };
+  std::vector<std::vector<Step>> steps(layers.size());  // in the surfaces' order
   for (std::size_t n = 0; n < surfaces.size(); ++n) {
-    const NonplanarSurface& s = surfaces[n];
-    if (s.verdict == SurfaceVerdict::Rejected || s.projection.empty()) continue;
-    ExPolygons beside_pieces;  // planar material around the stack, at the stack's heights
-    for (const std::size_t i : affected[n]) {
-      const double plane = layers[i].slice_z_mm + thickness;
-      const ExPolygons& raised =
-          raised_all[static_cast<std::size_t>(std::lower_bound(planes.begin(), planes.end(), plane) - planes.begin())];
-      // Simplified like the layer slices: dense contours would slow every later stage.
-      const ExPolygons taken = diff_ex(s.projection, simplify_ex(raised, scaled(resolution_mm)));
-      slices[i] = diff_ex(slices[i], taken);
+    if (affected[n].empty()) continue;
+    if (affected[n].front() > 0) steps[affected[n].front() - 1].push_back({n, 0, false});
+    for (std::size_t k = 0; k < affected[n].size(); ++k) steps[affected[n][k]].push_back({n, k, true});
+  }
+  // Per surface and affected layer: the planar material around the stack, at its height.
+  std::vector<std::vector<ExPolygons>> pieces(surfaces.size());
+  for (std::size_t n = 0; n < surfaces.size(); ++n) pieces[n].resize(affected[n].size());
+  tbb::parallel_for(std::size_t(0), layers.size(), [&](std::size_t i) {
+    for (const Step& step : steps[i]) {
+      const NonplanarSurface& s = surfaces[step.surface];
+      if (step.cut) {
+        const double plane = layers[i].slice_z_mm + thickness;
+        const ExPolygons& raised = raised_all[static_cast<std::size_t>(
+            std::lower_bound(planes.begin(), planes.end(), plane) - planes.begin())];
+        // Simplified like the layer slices: dense contours would slow every later stage.
+        const ExPolygons taken = diff_ex(s.projection, simplify_ex(raised, scaled(resolution_mm)));
+        slices[i] = diff_ex(slices[i], taken);
+      }
       plan.covered[i] = union_ex(plan.covered[i], s.projection);
-      const ExPolygons piece = diff_ex(slices[i], s.projection);
-      beside_pieces.insert(beside_pieces.end(), piece.begin(), piece.end());
+      if (step.cut) pieces[step.surface][step.piece] = diff_ex(slices[i], s.projection);
     }
+  });
+  // The surfaces' shells, side by side.
+  std::vector<std::vector<NonplanarShell>> stacks(surfaces.size());
+  tbb::parallel_for(std::size_t(0), surfaces.size(), [&](std::size_t n) {
+    const NonplanarSurface& s = surfaces[n];
+    if (s.verdict == SurfaceVerdict::Rejected || s.projection.empty()) return;
+    ExPolygons beside_pieces;
+    for (const ExPolygons& piece : pieces[n]) beside_pieces.insert(beside_pieces.end(), piece.begin(), piece.end());
     // One union of all the pieces: cheaper than growing it layer by layer.
     const ExPolygons beside = union_ex(beside_pieces);
-    // The layer just under the affected ones may see the cut layer above it as a top.
-    if (!affected[n].empty() && affected[n].front() > 0) {
-      const std::size_t below = affected[n].front() - 1;
-      plan.covered[below] = union_ex(plan.covered[below], s.projection);
-    }
-
     int home = 0;
     for (std::size_t i = 0; i < layers.size(); ++i) {
       if (layers[i].top_z_mm <= s.z_max_mm + 1e-9) home = static_cast<int>(i);
@@ -79,9 +100,11 @@ RoomPlan make_room(const TriangleMesh& mesh, const std::vector<Layer>& layers,
       const double keep_away = shell == 0 ? 0.0 : np.depth_mm + 0.5 * shell_height_mm + kBorderMarginMm;
       np.area = keep_away > 0.0 && !beside.empty() ? diff_ex(s.projection, offset_ex(beside, scaled(keep_away)))
                                                    : s.projection;
-      plan.shells.push_back(std::move(np));
+      stacks[n].push_back(std::move(np));
     }
-  }
+  });
+  for (std::vector<NonplanarShell>& stack : stacks)
+    for (NonplanarShell& shell : stack) plan.shells.push_back(std::move(shell));
   return plan;
 }
 
