@@ -140,7 +140,10 @@ double PrintedHeightMap::max_height_near(const Vec3& from, const Vec3& to, doubl
   if (highest_ <= std::min(from.z(), to.z()) + kToleranceMm) return highest_;
   mark_pending();
   double highest = kNothing;
-  for_each_cell_near(from, to, radius_mm, [this, &highest](std::size_t cell, double, double) {
+  // The heights along the move do not matter here, only the cells near it: taken level, the
+  // move is one piece, not one per cell of its length (each visiting its whole capsule).
+  const Vec3 level_from(from.x(), from.y(), 0.0), level_to(to.x(), to.y(), 0.0);
+  for_each_cell_near(level_from, level_to, radius_mm, [this, &highest](std::size_t cell, double, double) {
     highest = std::max(highest, height_[cell]);
   });
   return highest;
