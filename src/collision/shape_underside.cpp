@@ -5,8 +5,10 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include <fcl/geometry/bvh/BVH_model.h>
+#include <tbb/parallel_for.h>
 
 namespace nps {
 namespace {
@@ -153,6 +155,15 @@ CellPatch lowest_over_cells(const fcl::CollisionObjectd& object, const Vec2& min
   patch.lowest.assign(static_cast<std::size_t>(patch.columns) * patch.rows, mesh ? kInf : box.min_.z());
   patch.at_centre = patch.lowest;
   if (!mesh) return patch;
+  // The placed triangles, then the rows side by side: each row is written by one task, and a
+  // cell's lowest point does not depend on the order its triangles come in.
+  struct Placed {
+    Vec3 a, b, c;
+    int c0, c1, r0, r1;  // the cells under its XY box
+    TriangleCover cover;
+  };
+  std::vector<Placed> placed;
+  placed.reserve(static_cast<std::size_t>(mesh->num_tris));
   const Eigen::Isometry3d& pose = object.getTransform();
   for (int t = 0; t < mesh->num_tris; ++t) {
     const fcl::Triangle& tri = mesh->tri_indices[t];
@@ -162,31 +173,35 @@ CellPatch lowest_over_cells(const fcl::CollisionObjectd& object, const Vec2& min
     int tc0, tc1, tr0, tr1;
     cell_range(lo.x(), hi.x(), min_xy.x(), columns, tc0, tc1);
     cell_range(lo.y(), hi.y(), min_xy.y(), rows, tr0, tr1);
-    const TriangleCover cover(a, b, c);
-    for (int r = tr0; r <= tr1; ++r) {
-      // Only the columns the triangle reaches within this row's band.
-      const double band_lo = min_xy.y() + r * cell_mm, band_hi = band_lo + cell_mm;
+    if (tc0 > tc1 || tr0 > tr1) continue;
+    placed.push_back({a, b, c, tc0, tc1, tr0, tr1, TriangleCover(a, b, c)});
+  }
+  tbb::parallel_for(patch.r0, patch.r0 + patch.rows, [&](int r) {
+    // The band of this row, and the columns each triangle reaches within it.
+    const double band_lo = min_xy.y() + r * cell_mm, band_hi = band_lo + cell_mm;
+    for (const Placed& p : placed) {
+      if (r < p.r0 || r > p.r1) continue;
       double x_lo, x_hi;
-      if (!x_range_in_band(a, b, c, band_lo, band_hi, x_lo, x_hi)) continue;
+      if (!x_range_in_band(p.a, p.b, p.c, band_lo, band_hi, x_lo, x_hi)) continue;
       int rc0, rc1;
       cell_range(x_lo, x_hi, min_xy.x(), columns, rc0, rc1);
-      rc0 = std::max(rc0, tc0);
-      rc1 = std::min(rc1, tc1);
+      rc0 = std::max(rc0, p.c0);
+      rc1 = std::min(rc1, p.c1);
       for (int cc = rc0; cc <= rc1; ++cc) {
         const Vec2 cell_lo = min_xy + Vec2(cc, r) * cell_mm;
         const Vec2 cell_hi = cell_lo + Vec2::Constant(cell_mm);
         const std::size_t i = static_cast<std::size_t>(r - patch.r0) * patch.columns + (cc - patch.c0);
         double& low = patch.lowest[i];
-        switch (cover.of(cell_lo, cell_hi)) {
+        switch (p.cover.of(cell_lo, cell_hi)) {
           case TriangleCover::kMisses: break;
-          case TriangleCover::kCovers: low = std::min(low, cover.lowest_at_corners(cell_lo, cell_hi)); break;
-          case TriangleCover::kPartly: low = std::min(low, lowest_over_rect(a, b, c, cell_lo, cell_hi)); break;
+          case TriangleCover::kCovers: low = std::min(low, p.cover.lowest_at_corners(cell_lo, cell_hi)); break;
+          case TriangleCover::kPartly: low = std::min(low, lowest_over_rect(p.a, p.b, p.c, cell_lo, cell_hi)); break;
         }
         const Vec2 centre = cell_lo + Vec2::Constant(0.5 * cell_mm);
-        if (cover.contains(centre)) patch.at_centre[i] = std::min(patch.at_centre[i], cover.z_at(centre));
+        if (p.cover.contains(centre)) patch.at_centre[i] = std::min(patch.at_centre[i], p.cover.z_at(centre));
       }
     }
-  }
+  });
   return patch;
 }
 
