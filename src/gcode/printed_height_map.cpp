@@ -87,7 +87,7 @@ PrintedHeightMap PrintedHeightMap::covering(const std::vector<LayerToolpaths>& l
 }
 
 template <typename Visit>
-void PrintedHeightMap::for_each_cell_near(const Vec3& from, const Vec3& to, double radius_mm,
+void PrintedHeightMap::for_each_span_near(const Vec3& from, const Vec3& to, double radius_mm,
                                           Visit visit) const {
   if (height_.empty()) return;
   const double reach = radius_mm + 0.5 * std::sqrt(2.0) * cell_mm_;
@@ -110,8 +110,7 @@ void PrintedHeightMap::for_each_cell_near(const Vec3& from, const Vec3& to, doub
       // Cells whose centre (column + 0.5) * cell lies in [x_lo, x_hi].
       const int column_begin = std::max(0, static_cast<int>(std::ceil(x_lo / cell_mm_ - 0.5)));
       const int column_end = std::min(columns_ - 1, static_cast<int>(std::floor(x_hi / cell_mm_ - 0.5)));
-      const std::size_t row_start = static_cast<std::size_t>(row) * columns_;
-      for (int column = column_begin; column <= column_end; ++column) visit(row_start + column, low, high);
+      if (column_begin <= column_end) visit(row, column_begin, column_end, low, high);
     }
   }
 }
@@ -125,10 +124,12 @@ void PrintedHeightMap::add_extrusion(const Vec3& from, const Vec3& to, double ra
 
 void PrintedHeightMap::mark_pending() {
   for (const Bead& bead : pending_) {
-    for_each_cell_near(bead.from, bead.to, bead.radius_mm, [this](std::size_t cell, double, double high) {
-      height_[cell] = std::max(height_[cell], high);
-      const std::size_t block = (cell / columns_ / kBlockCells) * block_columns_ + (cell % columns_) / kBlockCells;
-      block_max_[block] = std::max(block_max_[block], high);
+    for_each_span_near(bead.from, bead.to, bead.radius_mm, [this](int row, int first, int last, double, double high) {
+      double* cells = &height_[static_cast<std::size_t>(row) * columns_];
+      for (int column = first; column <= last; ++column) cells[column] = std::max(cells[column], high);
+      double* blocks = &block_max_[static_cast<std::size_t>(row / kBlockCells) * block_columns_];
+      for (int block = first / kBlockCells; block <= last / kBlockCells; ++block)
+        blocks[block] = std::max(blocks[block], high);
     });
   }
   pending_.clear();
@@ -143,8 +144,9 @@ double PrintedHeightMap::max_height_near(const Vec3& from, const Vec3& to, doubl
   // The heights along the move do not matter here, only the cells near it: taken level, the
   // move is one piece, not one per cell of its length (each visiting its whole capsule).
   const Vec3 level_from(from.x(), from.y(), 0.0), level_to(to.x(), to.y(), 0.0);
-  for_each_cell_near(level_from, level_to, radius_mm, [this, &highest](std::size_t cell, double, double) {
-    highest = std::max(highest, height_[cell]);
+  for_each_span_near(level_from, level_to, radius_mm, [this, &highest](int row, int first, int last, double, double) {
+    const double* cells = &height_[static_cast<std::size_t>(row) * columns_];
+    for (int column = first; column <= last; ++column) highest = std::max(highest, cells[column]);
   });
   return highest;
 }
@@ -171,8 +173,10 @@ bool PrintedHeightMap::move_stays_above(const Vec3& from, const Vec3& to, double
   if (highest_ <= std::min(from.z(), to.z()) + kToleranceMm) return true;
   mark_pending();
   bool above = true;
-  for_each_cell_near(from, to, radius_mm, [this, &above](std::size_t cell, double low, double) {
-    if (low < height_[cell] - kToleranceMm) above = false;
+  for_each_span_near(from, to, radius_mm, [this, &above](int row, int first, int last, double low, double) {
+    const double* cells = &height_[static_cast<std::size_t>(row) * columns_];
+    for (int column = first; column <= last; ++column)
+      if (low < cells[column] - kToleranceMm) above = false;
   });
   return above;
 }

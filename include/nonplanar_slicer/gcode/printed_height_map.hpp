@@ -55,10 +55,10 @@ class PrintedHeightMap {
   static constexpr int kBlockCells = 16;
 
  private:
-  // Calls 'visit(cell index, lowest Z, highest Z)' of each piece of the segment for every cell
-  // within 'radius_mm' of that piece.
+  // Calls 'visit(row, first column, last column, lowest Z, highest Z)' of each piece of the
+  // segment for every run of a row's cells within 'radius_mm' of that piece.
   template <typename Visit>
-  void for_each_cell_near(const Vec3& from, const Vec3& to, double radius_mm, Visit visit) const;
+  void for_each_span_near(const Vec3& from, const Vec3& to, double radius_mm, Visit visit) const;
   // Marks the extrusions recorded since the last query.
   void mark_pending();
 
