@@ -39,7 +39,22 @@ struct SurfaceCells {
   int home = 0;
   std::map<std::string, double> cut_by_part;  // mm2 cut (with the neighbours), by the part of the head that hit
   int first_cut_layer = -1;
+  double uncovered_bound_mm2 = 0.0;    // at most this much of the projection lies in no cell
+  bool given_up = false;               // cut below the minimum area: prints planar
+  std::vector<char> kept_when_given_up;  // what was left of it then
 };
+
+// The surface's projection where 'kept' (of its cells) is set.
+ExPolygons kept_projection(const CellGrid& grid, const SurfaceCells& sc, const std::vector<char>& kept) {
+  std::vector<char> cut(grid.size(), 0);
+  bool any = false;
+  for (std::size_t k = 0; k < sc.cells.size(); ++k) {
+    if (kept[k]) continue;
+    cut[static_cast<std::size_t>(sc.cells[k])] = 1;
+    any = true;
+  }
+  return any ? diff_ex(sc.surface->projection, cells_to_polygons(grid, cut)) : sc.surface->projection;
+}
 
 struct ShellEvent {
   int layer;
@@ -181,6 +196,10 @@ class ReachabilityWalk {
       add_planar_layer(j);
       while (next < events_.size() && events_[next].layer == static_cast<int>(j)) changed |= check_shell(events_[next++]);
     }
+    // Cuts never give area back: a surface cut below the minimum area now prints planar, and
+    // the next pass meets it as planar layers.
+    if (changed)
+      for (SurfaceCells& sc : surfaces_) changed |= give_up_if_too_small(sc);
     return changed;
   }
 
@@ -289,6 +308,27 @@ class ReachabilityWalk {
     }
   }
 
+  // A surface cut below the minimum area prints planar: all of it goes planar at once, so the
+  // shells checked after it meet it as the planar layers it becomes (not as a stack it will
+  // never be), and it is not tested again. True when it was given up now.
+  bool give_up_if_too_small(SurfaceCells& sc) {
+    if (sc.given_up || std::all_of(sc.kept.begin(), sc.kept.end(), [](char k) { return k != 0; })) return false;
+    // An upper bound of the kept projection's area, without polygons: the kept cells, and the
+    // projection's border strip that no cell covers.
+    std::size_t kept_cells = 0;
+    for (const char k : sc.kept) kept_cells += k ? 1 : 0;
+    const double bound = static_cast<double>(kept_cells) * grid_.cell_mm * grid_.cell_mm + sc.uncovered_bound_mm2;
+    if (bound >= options_.min_area_mm2) return false;
+    sc.given_up = true;
+    sc.kept_when_given_up = sc.kept;
+    for (std::size_t k = 0; k < sc.cells.size(); ++k) {
+      if (!sc.kept[k]) continue;
+      sc.kept[k] = 0;
+      mark_cut(static_cast<std::size_t>(sc.cells[k]));
+    }
+    return true;
+  }
+
   // Cuts cell 'k' of 'sc' and its neighbours: the tip of a path near the cut may stand anywhere
   // in a kept cell next to it, and the projection's border beyond the tested cells' centres
   // (never tested itself) must not be left as a sliver that still prints nonplanar. The area
@@ -364,6 +404,15 @@ SurfaceCells surface_cells(const TriangleMesh& mesh, const CellGrid& grid, Nonpl
     }
   }
   sc.kept.assign(sc.cells.size(), 1);
+  // A point of the projection left out of every cell lies within half a cell's diagonal of
+  // its cell's centre, which lies more than kBorderToleranceMm outside: in a strip along the
+  // border, which a cell's width each way bounds with room for the corners.
+  double perimeter_mm = 0.0;
+  for (const ExPolygon& e : s.projection) {
+    perimeter_mm += length_mm(e.contour, true);
+    for (const Polygon& hole : e.holes) perimeter_mm += length_mm(hole, true);
+  }
+  sc.uncovered_bound_mm2 = perimeter_mm * grid.cell_mm;
   sc.lower_blocked.assign(static_cast<std::size_t>(std::max(1, shells)), std::vector<char>(sc.cells.size(), 0));
   // A tip anywhere in the cell may stand this much lower than at the centre.
   sc.tip_allowance = static_cast<float>(grid.cell_mm * std::sqrt(0.5) * std::tan(s.max_slope_deg * M_PI / 180.0));
@@ -374,18 +423,13 @@ SurfaceCells surface_cells(const TriangleMesh& mesh, const CellGrid& grid, Nonpl
 // Writes what the walk decided into the surface: the kept projection, the verdict and why.
 void record_verdict(const CellGrid& grid, SurfaceCells& sc, double min_area_mm2) {
   NonplanarSurface& s = *sc.surface;
-  std::vector<char> cut(grid.size(), 0);
-  bool any = false;
-  for (std::size_t k = 0; k < sc.cells.size(); ++k) {
-    if (sc.kept[k]) continue;
-    cut[static_cast<std::size_t>(sc.cells[k])] = 1;
-    any = true;
-  }
-  if (!any) {
+  // A surface given up is reported with what was left of it then.
+  const std::vector<char>& kept = sc.given_up ? sc.kept_when_given_up : sc.kept;
+  if (std::all_of(kept.begin(), kept.end(), [](char k) { return k != 0; })) {
     s.kept_area_mm2 = area_mm2(s.projection);
     return;
   }
-  s.projection = diff_ex(s.projection, cells_to_polygons(grid, cut));
+  s.projection = kept_projection(grid, sc, kept);
   s.kept_area_mm2 = area_mm2(s.projection);
   s.collision_layer = sc.first_cut_layer;
   std::string parts;
