@@ -458,11 +458,14 @@ ReachabilityResult check_reachability(const TriangleMesh& mesh, const std::vecto
                                       const ReachabilityOptions& options) {
   ReachabilityResult result;
   const CellGrid grid = grid_over(mesh, head.cell_mm());
-  std::vector<SurfaceCells> cells;
-  for (NonplanarSurface& s : surfaces) {
-    if (s.verdict == SurfaceVerdict::Rejected || s.projection.empty()) continue;
-    cells.push_back(surface_cells(mesh, grid, s, layers, options.shells));
-  }
+  std::vector<NonplanarSurface*> walked;
+  for (NonplanarSurface& s : surfaces)
+    if (s.verdict != SurfaceVerdict::Rejected && !s.projection.empty()) walked.push_back(&s);
+  // The surfaces are put on the grid side by side, and judged side by side after the walk.
+  std::vector<SurfaceCells> cells(walked.size());
+  tbb::parallel_for(std::size_t(0), walked.size(), [&](std::size_t n) {
+    cells[n] = surface_cells(mesh, grid, *walked[n], layers, options.shells);
+  });
   if (cells.empty()) return result;
   // The surface against itself: head and surface both at cell centres.
   // The two heads are independent: prepared side by side.
@@ -482,9 +485,11 @@ ReachabilityResult check_reachability(const TriangleMesh& mesh, const std::vecto
   do {
     ++result.passes;
   } while (walk.run());
-  for (SurfaceCells& sc : cells) {
+  std::vector<std::vector<ShellHole>> holes(cells.size());
+  tbb::parallel_for(std::size_t(0), cells.size(), [&](std::size_t n) {
+    SurfaceCells& sc = cells[n];
     record_verdict(grid, sc, options.min_area_mm2);
-    if (sc.surface->verdict == SurfaceVerdict::Rejected) continue;
+    if (sc.surface->verdict == SurfaceVerdict::Rejected) return;
     for (int shell = 1; shell < options.shells; ++shell) {
       std::vector<char> blocked(grid.size(), 0);
       bool any = false;
@@ -495,11 +500,12 @@ ReachabilityResult check_reachability(const TriangleMesh& mesh, const std::vecto
       }
       if (any) {
         // Grown by a cell, as the cut of the top shell is.
-        result.shell_holes.push_back(
-            {sc.surface->id, shell, offset_ex(cells_to_polygons(grid, blocked), scaled(grid.cell_mm))});
+        holes[n].push_back({sc.surface->id, shell, offset_ex(cells_to_polygons(grid, blocked), scaled(grid.cell_mm))});
       }
     }
-  }
+  });
+  for (std::vector<ShellHole>& surface_holes : holes)
+    for (ShellHole& hole : surface_holes) result.shell_holes.push_back(std::move(hole));
   return result;
 }
 
