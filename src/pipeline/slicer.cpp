@@ -2,6 +2,7 @@
 #include "nonplanar_slicer/pipeline/slicer.hpp"
 
 #include <tbb/parallel_for.h>
+#include <tbb/task_group.h>
 
 #include <algorithm>
 #include <chrono>
@@ -263,6 +264,10 @@ SliceResult Slicer::plan_once(const TriangleMesh& mesh, const ProgressCallback& 
                      "), over the limit max_layers = " + std::to_string(c.max_layers) +
                      "; use thicker layers or raise the option max_layers");
   }
+  // The head's underside needs only the part's size: it is made while the part is sliced.
+  tbb::task_group head_making;
+  if (c.nonplanar_layers)
+    head_making.run([&] { result.head = make_head_underside(c, printer_.get(), result.part_bounds); });
   std::vector<double> planes;
   for (const Layer& layer : result.layers) planes.push_back(layer.slice_z_mm);
   result.slices = slice_mesh(mesh, planes, &result.slice_report, progress);
@@ -279,7 +284,7 @@ SliceResult Slicer::plan_once(const TriangleMesh& mesh, const ProgressCallback& 
   result.overhangs = support.summary;
 
   report_progress(progress, {"nonplanar", 0.3, -1});
-  if (c.nonplanar_layers) result.head = make_head_underside(c, printer_.get(), result.part_bounds);
+  head_making.wait();
   const RoomPlan room = plan_nonplanar(c, mesh, result.head.get(), result, support);
 
   report_progress(progress, {"perimeters", 0.4, -1});
