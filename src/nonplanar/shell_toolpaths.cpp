@@ -14,26 +14,28 @@ constexpr double kProjectionToleranceMm = 0.002;
 
 }  // namespace
 
-std::vector<ExtrusionPath> plan_shell_toolpaths(const NonplanarShell& shell,
-                                                const SurfaceHeightField& surface,
-                                                const ToolpathOptions& options, Point& position) {
-  // A stand-in planar layer of the shell's height: its index sets the fill direction.
-  Layer layer;
-  layer.index = shell.layer_index + 1;
-  layer.bottom_z_mm = 0.0;
-  layer.top_z_mm = shell.height_mm;
-  layer.slice_z_mm = shell.height_mm / 2;
-  ToolpathOptions shell_options = options;
-  shell_options.first_layer_extrusion_width_mm = options.extrusion_width_mm;
+ShellPlan plan_shell(const NonplanarShell& shell, const ToolpathOptions& options) {
+  ShellPlan plan;
+  plan.layer.index = shell.layer_index + 1;
+  plan.layer.bottom_z_mm = 0.0;
+  plan.layer.top_z_mm = shell.height_mm;
+  plan.layer.slice_z_mm = shell.height_mm / 2;
+  plan.options = options;
+  plan.options.first_layer_extrusion_width_mm = options.extrusion_width_mm;
   const std::vector<IslandPerimeters> islands =
-      generate_perimeters(shell.area, perimeter_options(shell_options, layer));
+      generate_perimeters(shell.area, perimeter_options(plan.options, plan.layer));
   LayerSurfaces surfaces;
   for (const IslandPerimeters& island : islands) {
     ExPolygons& target = shell.shell == 0 ? surfaces.top : surfaces.internal_solid;
     target.insert(target.end(), island.fill_area.begin(), island.fill_area.end());
   }
-  std::vector<IslandPaths> paths = build_island_paths(layer, islands, surfaces, shell_options);
-  LayerToolpaths planar = order_layer(layer, {}, std::move(paths), shell_options, position);
+  plan.islands = build_island_paths(plan.layer, islands, surfaces, plan.options);
+  return plan;
+}
+
+std::vector<ExtrusionPath> shell_toolpaths(const NonplanarShell& shell, ShellPlan plan,
+                                           const SurfaceHeightField& surface, Point& position) {
+  LayerToolpaths planar = order_layer(plan.layer, {}, std::move(plan.islands), plan.options, position);
 
   // Paths project independently; the surface is only read.
   tbb::parallel_for(std::size_t(0), planar.paths.size(), [&](std::size_t i) {

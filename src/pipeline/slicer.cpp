@@ -323,11 +323,17 @@ SliceResult Slicer::plan_once(const TriangleMesh& mesh, const ProgressCallback& 
   for (const NonplanarSurface& s : result.surfaces) {
     if (s.verdict != SurfaceVerdict::Rejected) height_fields[s.id] = std::make_unique<SurfaceHeightField>(mesh, s.facets);
   }
-  std::vector<std::vector<const NonplanarShell*>> shells_by_layer(n);
-  for (const NonplanarShell& shell : room.shells) shells_by_layer[static_cast<std::size_t>(shell.layer_index)].push_back(&shell);
+  std::vector<std::vector<std::size_t>> shells_by_layer(n);  // indices into room.shells
+  for (std::size_t k = 0; k < room.shells.size(); ++k)
+    shells_by_layer[static_cast<std::size_t>(room.shells[k].layer_index)].push_back(k);
   for (auto& shells : shells_by_layer) {
-    std::stable_sort(shells.begin(), shells.end(), [](const NonplanarShell* a, const NonplanarShell* b) { return a->shell > b->shell; });
+    std::stable_sort(shells.begin(), shells.end(),
+                     [&](std::size_t a, std::size_t b) { return room.shells[a].shell > room.shells[b].shell; });
   }
+  // The shells' paths do not depend on the order of the print: planned side by side first.
+  std::vector<ShellPlan> shell_plans(room.shells.size());
+  tbb::parallel_for(std::size_t(0), room.shells.size(),
+                    [&](std::size_t k) { shell_plans[k] = plan_shell(room.shells[k], options); });
   Point position(0, 0);
   result.toolpaths.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -346,9 +352,10 @@ SliceResult Slicer::plan_once(const TriangleMesh& mesh, const ProgressCallback& 
     result.toolpaths.push_back(order_layer(result.layers[i], std::move(adhesion),
                                            std::move(island_paths[i]), options, position));
     // The nonplanar shells homed here, deepest first, after the planar paths of the layer.
-    for (const NonplanarShell* shell : shells_by_layer[i]) {
+    for (const std::size_t k : shells_by_layer[i]) {
+      const NonplanarShell& shell = room.shells[k];
       std::vector<ExtrusionPath> paths =
-          plan_shell_toolpaths(*shell, *height_fields.at(shell->surface_id), options, position);
+          shell_toolpaths(shell, std::move(shell_plans[k]), *height_fields.at(shell.surface_id), position);
       auto& layer_paths = result.toolpaths.back().paths;
       layer_paths.insert(layer_paths.end(), std::make_move_iterator(paths.begin()), std::make_move_iterator(paths.end()));
     }
