@@ -282,6 +282,38 @@ ExPolygons simplify_ex(const ExPolygons& expolygons, coord_t tolerance) {
   return union_ex(loops);
 }
 
+namespace {
+
+struct Box {
+  Point min{std::numeric_limits<coord_t>::max(), std::numeric_limits<coord_t>::max()};
+  Point max{std::numeric_limits<coord_t>::min(), std::numeric_limits<coord_t>::min()};
+  void extend(const Polygon& loop) {
+    for (const Point& p : loop) {
+      min.X = std::min(min.X, p.X);
+      min.Y = std::min(min.Y, p.Y);
+      max.X = std::max(max.X, p.X);
+      max.Y = std::max(max.Y, p.Y);
+    }
+  }
+};
+
+}  // namespace
+
+ExPolygons islands_near(const ExPolygons& expolygons, const ExPolygons& near, coord_t margin) {
+  Box around;
+  for (const ExPolygon& e : near) around.extend(e.contour);  // holes lie inside the contour
+  ExPolygons kept;
+  for (const ExPolygon& e : expolygons) {
+    Box box;
+    box.extend(e.contour);
+    if (box.max.X + margin < around.min.X || box.min.X - margin > around.max.X || box.max.Y + margin < around.min.Y ||
+        box.min.Y - margin > around.max.Y)
+      continue;
+    kept.push_back(e);
+  }
+  return kept;
+}
+
 double length_mm(const Polyline& polyline, bool closed) {
   double length = 0.0;
   const std::size_t n = polyline.size();

@@ -14,6 +14,13 @@ namespace {
 // Added to a lower shell's distance from planar material beside it.
 constexpr double kBorderMarginMm = 0.1;
 
+// A lower shell runs its depth below the planar material beside the stack, which stands up to
+// half a layer above the surface: it keeps away from it by that height plus a margin (a 45
+// degree nozzle clears a step as high as it is away). The top shell meets it.
+double keep_away_mm(int shell, double shell_height_mm) {
+  return shell == 0 ? 0.0 : shell * shell_height_mm + 0.5 * shell_height_mm + kBorderMarginMm;
+}
+
 }  // namespace
 
 RoomPlan make_room(const TriangleMesh& mesh, const std::vector<Layer>& layers,
@@ -23,6 +30,7 @@ RoomPlan make_room(const TriangleMesh& mesh, const std::vector<Layer>& layers,
   plan.covered.resize(layers.size());
   if (shells <= 0 || layers.empty()) return plan;
   const double thickness = shells * shell_height_mm;
+  const coord_t reach = scaled(keep_away_mm(shells - 1, shell_height_mm) + 1.0);
   // Per kept surface, the layers whose slice plane lies within one stack thickness under its
   // range; the mesh is cut once at all of their planes raised by the stack.
   std::vector<std::vector<std::size_t>> affected(surfaces.size());
@@ -66,12 +74,16 @@ RoomPlan make_room(const TriangleMesh& mesh, const std::vector<Layer>& layers,
         const double plane = layers[i].slice_z_mm + thickness;
         const ExPolygons& raised = raised_all[static_cast<std::size_t>(
             std::lower_bound(planes.begin(), planes.end(), plane) - planes.begin())];
-        // Simplified like the layer slices: dense contours would slow every later stage.
-        const ExPolygons taken = diff_ex(s.projection, simplify_ex(raised, scaled(resolution_mm)));
+        // Simplified like the layer slices: dense contours would slow every later stage. Only
+        // the raised islands over the projection can take anything from it.
+        const ExPolygons taken =
+            diff_ex(s.projection, simplify_ex(islands_near(raised, s.projection, 0), scaled(resolution_mm)));
         slices[i] = diff_ex(slices[i], taken);
       }
       plan.covered[i] = union_ex(plan.covered[i], s.projection);
-      if (step.cut) pieces[step.surface][step.piece] = diff_ex(slices[i], s.projection);
+      // The lower shells keep away from the material beside the stack by at most 'reach':
+      // islands farther out do not matter.
+      if (step.cut) pieces[step.surface][step.piece] = diff_ex(islands_near(slices[i], s.projection, reach), s.projection);
     }
   });
   // The surfaces' shells, side by side.
@@ -94,10 +106,7 @@ RoomPlan make_room(const TriangleMesh& mesh, const std::vector<Layer>& layers,
       np.layer_index = std::max(0, home - shell);
       np.depth_mm = shell * shell_height_mm;
       np.height_mm = shell_height_mm;
-      // A lower shell runs its depth below the planar material beside the stack, which stands
-      // up to half a layer above the surface: it keeps away from it by that height plus a
-      // margin (a 45 degree nozzle clears a step as high as it is away).
-      const double keep_away = shell == 0 ? 0.0 : np.depth_mm + 0.5 * shell_height_mm + kBorderMarginMm;
+      const double keep_away = keep_away_mm(shell, shell_height_mm);
       np.area = keep_away > 0.0 && !beside.empty() ? diff_ex(s.projection, offset_ex(beside, scaled(keep_away)))
                                                    : s.projection;
       stacks[n].push_back(std::move(np));

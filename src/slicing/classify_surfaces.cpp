@@ -41,8 +41,10 @@ std::vector<LayerSurfaces> classify_surfaces(const std::vector<ExPolygons>& slic
         // Under a stack the layers step up without tops, so the walls of the layer above stand
         // on this layer's fill where the step is wider than the walls: that fill is solid.
         if (i + 1 < n) {
-          const ExPolygons walls_above = diff_ex(slices[i + 1], fill_areas[i + 1]);
-          under_walls[i] = drop_slivers(intersection_ex(intersection_ex(walls_above, fill_areas[i]), covered[i]));
+          // The cover is small: cut down to it first, then to the walls above.
+          const ExPolygons covered_fill = intersection_ex(covered[i], fill_areas[i]);
+          under_walls[i] =
+              drop_slivers(diff_ex(intersection_ex(covered_fill, slices[i + 1]), fill_areas[i + 1]));
         }
       }
       top[i] = drop_slivers(intersection_ex(raw_top[i], fill_areas[i]));

@@ -55,6 +55,10 @@ ExPolygons simplify_ex(const ExPolygons& expolygons, coord_t tolerance);
 
 double length_mm(const Polyline& polyline, bool closed);
 
+// The islands of 'expolygons' whose box comes within 'margin' (units) of the box of 'near': a
+// cheap first cut before a boolean operation that only the parts near 'near' can change.
+ExPolygons islands_near(const ExPolygons& expolygons, const ExPolygons& near, coord_t margin);
+
 // Douglas-Peucker in 3D (millimetres), keeping the end points: drops the points that lie
 // within 'tolerance_mm' of the simplified path.
 std::vector<Vec3> simplify_path_3d(const std::vector<Vec3>& path, double tolerance_mm);
