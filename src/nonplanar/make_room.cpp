@@ -23,6 +23,11 @@ double keep_away_mm(int shell, double shell_height_mm) {
 
 }  // namespace
 
+bool stack_may_take(const Layer& layer, const NonplanarSurface& surface, double thickness_mm) {
+  const double z = layer.slice_z_mm;
+  return z <= surface.z_max_mm && z + thickness_mm >= surface.z_min_mm;
+}
+
 RoomPlan make_room(const TriangleMesh& mesh, const std::vector<Layer>& layers,
                    std::vector<ExPolygons>& slices, const std::vector<NonplanarSurface>& surfaces,
                    int shells, double shell_height_mm, double resolution_mm) {
@@ -39,10 +44,9 @@ RoomPlan make_room(const TriangleMesh& mesh, const std::vector<Layer>& layers,
     const NonplanarSurface& s = surfaces[n];
     if (s.verdict == SurfaceVerdict::Rejected || s.projection.empty()) continue;
     for (std::size_t i = 0; i < layers.size(); ++i) {
-      const double z = layers[i].slice_z_mm;
-      if (z > s.z_max_mm || z + thickness < s.z_min_mm) continue;
+      if (!stack_may_take(layers[i], s, thickness)) continue;
       affected[n].push_back(i);
-      planes.push_back(z + thickness);
+      planes.push_back(layers[i].slice_z_mm + thickness);
     }
   }
   // slice_mesh takes its planes in rising order.

@@ -2,6 +2,7 @@
 #include "nonplanar_slicer/pipeline/slicer.hpp"
 
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 #include <tbb/task_group.h>
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include <cstdlib>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -88,8 +90,11 @@ std::vector<PlanarPath> first_layer_adhesion(const PrintConfig& config, const Ex
 // Finds the nonplanar surfaces, keeps what 'head' can reach of them and makes room for them;
 // notes say why when none is printed.
 // The support next to the surfaces waits for their shells; the rest is material the head meets.
+// 'alongside' runs while the head's reach is checked, with the layers (true) that making room
+// for the candidate surfaces cannot change.
 RoomPlan plan_nonplanar(const PrintConfig& c, const TriangleMesh& mesh, const HeadUnderside* head,
-                        SliceResult& result, PartSupport& support) {
+                        SliceResult& result, PartSupport& support,
+                        const std::function<void(const std::vector<char>&)>& alongside) {
   if (!c.nonplanar_layers) return {};
   if (c.top_solid_layers == 0) {
     result.notes.push_back("nonplanar: top_solid_layers = 0 leaves no top shell to print nonplanar; sliced planar");
@@ -102,16 +107,29 @@ RoomPlan plan_nonplanar(const PrintConfig& c, const TriangleMesh& mesh, const He
   find.resolution_mm = c.resolution_mm;
   result.surfaces = find_candidate_surfaces(mesh, find);
   defer_support_near_surfaces(support, result.surfaces, result.layers);
+  // The check only rejects or clips candidates, so the layers their stacks may take now are all
+  // that making room can change after it.
+  std::vector<char> untouched(result.layers.size(), 1);
+  for (std::size_t i = 0; i < result.layers.size(); ++i)
+    for (const NonplanarSurface& s : result.surfaces)
+      if (s.verdict != SurfaceVerdict::Rejected && stack_may_take(result.layers[i], s, c.top_solid_layers * c.layer_height_mm))
+        untouched[i] = 0;
+  tbb::task_group side;
+  side.run([&] { alongside(untouched); });
   ReachabilityResult reach;
   if (head) {
     ReachabilityOptions options;
     options.shells = c.top_solid_layers;
     options.shell_height_mm = c.layer_height_mm;
     options.min_area_mm2 = c.nonplanar_min_area_mm2;
-    reach = check_reachability(mesh, result.layers, slices_with_support(result.slices, support), result.surfaces, *head,
-                               options);
+    // Isolated: waiting inside the check, this thread does the check's own work, not the side's.
+    tbb::this_task_arena::isolate([&] {
+      reach = check_reachability(mesh, result.layers, slices_with_support(result.slices, support), result.surfaces,
+                                 *head, options);
+    });
     result.reachability_passes = reach.passes;
   }
+  side.wait();
   const auto printed = std::count_if(result.surfaces.begin(), result.surfaces.end(),
                                      [](const NonplanarSurface& s) { return s.verdict != SurfaceVerdict::Rejected; });
   if (result.surfaces.empty()) {
@@ -283,21 +301,32 @@ SliceResult Slicer::plan_once(const TriangleMesh& mesh, const ProgressCallback& 
   PartSupport support = plan_part_support(c, mesh, result.layers, result.slices);
   result.overhangs = support.summary;
 
-  report_progress(progress, {"nonplanar", 0.3, -1});
-  head_making.wait();
-  const RoomPlan room = plan_nonplanar(c, mesh, result.head.get(), result, support);
-
-  report_progress(progress, {"perimeters", 0.4, -1});
   const Point seam_reference = scaled_point(result.part_bounds.max.x(), result.part_bounds.max.y() + 1000.0);
   const ToolpathOptions options = toolpath_options(c, seam_reference);
   std::vector<std::vector<IslandPerimeters>> perimeters(n);
   std::vector<ExPolygons> fill_areas(n);
-  tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
+  std::vector<char> has_perimeters(n, 0);
+  const auto make_perimeters = [&](std::size_t i) {
     deadline.check("perimeters");
     perimeters[i] = generate_perimeters(result.slices[i], perimeter_options(options, result.layers[i]));
     for (const IslandPerimeters& island : perimeters[i]) {
       fill_areas[i].insert(fill_areas[i].end(), island.fill_area.begin(), island.fill_area.end());
     }
+    has_perimeters[i] = 1;
+  };
+
+  report_progress(progress, {"nonplanar", 0.3, -1});
+  head_making.wait();
+  // The layers no stack can change get their perimeters while the reachability walk runs.
+  const RoomPlan room = plan_nonplanar(c, mesh, result.head.get(), result, support, [&](const std::vector<char>& untouched) {
+    tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
+      if (untouched[i]) make_perimeters(i);
+    });
+  });
+
+  report_progress(progress, {"perimeters", 0.4, -1});
+  tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
+    if (!has_perimeters[i]) make_perimeters(i);
   });
 
   report_progress(progress, {"classify", 0.55, -1});
