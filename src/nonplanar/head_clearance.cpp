@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <map>
 
 namespace nps {
@@ -11,6 +12,26 @@ namespace {
 constexpr float kNoMaterial = -HeadUnderside::kNone;
 
 int floor_div(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+
+// Four lanes at once (GCC's vector extension, any target): a head block's row of offsets.
+using Float4 = float __attribute__((vector_size(4 * sizeof(float))));
+static_assert(HeadBlocks::kBlock == 4, "a head block's row is one Float4");
+
+// True when some h[i] > z + u[i], i < 4.
+bool any_above(const float* h, const float* u, float z) {
+  Float4 hv, uv;
+  std::memcpy(&hv, h, sizeof hv);
+  std::memcpy(&uv, u, sizeof uv);
+  const auto above = hv > uv + z;
+  return (above[0] | above[1] | above[2] | above[3]) != 0;
+}
+
+// The same for i < n.
+bool any_above(const float* h, const float* u, float z, int n) {
+  bool hit = false;
+  for (int i = 0; i < n; ++i) hit |= h[i] > z + u[i];
+  return hit;
+}
 
 }  // namespace
 
@@ -135,16 +156,22 @@ void find_head_hits(const MaterialHeights& material, const HeadBlocks& head, con
         const std::size_t i = static_cast<std::size_t>(open[k]);
         const int px = points[i] % grid.columns, py = points[i] / grid.columns;
         const float z = tip_z[i];
+        // The block's material stays under the head for this tip (standing higher than the
+        // block's lowest): nothing to compare.
+        if (top - b.lowest <= z) {
+          ++k;
+          continue;
+        }
         // ... and whose cells lie on the material grid.
         const int x_first = std::max(dx_first, -px), x_last = std::min(dx_last, grid.columns - 1 - px);
         int part = -1;
         for (int dy = std::max(dy_first, -py); dy <= std::min(dy_last, grid.rows - 1 - py) && part < 0; ++dy) {
           const float* u = under.lowest_row(dy) - box.x0;  // at dx
           const float* h = &heights[grid.index(px, py + dy)];  // at dx
-          // No early exit: the whole row is compared at once (vectorised), hits are rare.
-          bool hit = false;
-          for (int dx = x_first; dx <= x_last; ++dx) hit |= h[dx] > z + u[dx];
-          if (!hit) continue;
+          // No early exit: the whole row is compared at once, hits are rare.
+          if (!(x_last - x_first == B - 1 ? any_above(&h[x_first], &u[x_first], z)
+                                          : any_above(&h[x_first], &u[x_first], z, x_last - x_first + 1)))
+            continue;
           for (int dx = x_first; dx <= x_last; ++dx) {
             if (h[dx] > z + u[dx]) {
               part = under.part(dx, dy);
