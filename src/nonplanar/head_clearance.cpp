@@ -75,14 +75,24 @@ MaterialHeights::MaterialHeights(const CellGrid& grid)
       block_columns_((grid.columns + HeadBlocks::kBlock - 1) / HeadBlocks::kBlock),
       block_rows_((grid.rows + HeadBlocks::kBlock - 1) / HeadBlocks::kBlock),
       heights_(grid.size(), kNoMaterial),
-      block_max_(static_cast<std::size_t>(block_columns_) * block_rows_, kNoMaterial) {}
+      block_max_(static_cast<std::size_t>(block_columns_) * block_rows_, kNoMaterial),
+      stale_(block_max_.size(), 0) {}
 
-void MaterialHeights::refresh_blocks_over(const std::vector<int>& cells) {
+MaterialHeights::Blocks MaterialHeights::refresh_blocks_over(const std::vector<int>& cells) {
   constexpr int B = HeadBlocks::kBlock;
-  std::vector<char> stale(block_max_.size(), 0);
-  for (int q : cells) stale[static_cast<std::size_t>((q / grid_.columns) / B) * block_columns_ + (q % grid_.columns) / B] = 1;
-  for (std::size_t b = 0; b < stale.size(); ++b) {
-    if (!stale[b]) continue;
+  Blocks before{{}, highest_};
+  // The blocks over 'cells', each once ('stale_' is all zero between calls).
+  std::vector<std::size_t> stale;
+  for (int q : cells) {
+    const std::size_t b = static_cast<std::size_t>((q / grid_.columns) / B) * block_columns_ + (q % grid_.columns) / B;
+    if (stale_[b]) continue;
+    stale_[b] = 1;
+    stale.push_back(b);
+  }
+  before.maxima.reserve(stale.size());
+  for (const std::size_t b : stale) {
+    stale_[b] = 0;
+    before.maxima.emplace_back(b, block_max_[b]);
     const int bx = static_cast<int>(b) % block_columns_, by = static_cast<int>(b) / block_columns_;
     float m = kNoMaterial;
     for (int y = by * B; y < std::min(grid_.rows, (by + 1) * B); ++y)
@@ -91,6 +101,12 @@ void MaterialHeights::refresh_blocks_over(const std::vector<int>& cells) {
   }
   highest_ = kNoMaterial;
   for (float m : block_max_) highest_ = std::max(highest_, m);
+  return before;
+}
+
+void MaterialHeights::restore(const Blocks& blocks) {
+  for (const auto& [b, m] : blocks.maxima) block_max_[b] = m;
+  highest_ = blocks.highest;
 }
 
 void MaterialHeights::note_raised(int y, int x0, int x1, float top) {

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <memory>
 
@@ -237,6 +238,7 @@ class ReachabilityWalk {
     if (again && !counts_valid_) {
       changed_counts_ = MarkedCellCounts(grid_, changed_);
       counts_valid_ = true;
+      changed_since_counts_.clear();
     }
     const float ceiling = ceiling_[static_cast<std::size_t>(e.layer)];
     for (std::size_t k = 0; k < sc.cells.size(); ++k) {
@@ -248,8 +250,7 @@ class ReachabilityWalk {
       if (near < 0) continue;
       // It passed in the pass before, and nothing near it has changed since: it passes again
       // (material and the head's cells are both known to a cell, hence one more).
-      if (again && changed_counts_.around(sc.cells[k] % grid_.columns, sc.cells[k] / grid_.columns, near + 1) == 0)
-        continue;
+      if (again && !changed_near(sc.cells[k] % grid_.columns, sc.cells[k] / grid_.columns, near + 1)) continue;
       points.push_back(sc.cells[k]);
       local.push_back(static_cast<int>(k));
       tips.push_back(tip);
@@ -277,11 +278,11 @@ class ReachabilityWalk {
       saved_.push_back(heights[q]);
       if (sc.kept[k] && owner_[q] == e.surface) heights[q] = planar_.heights()[q];
     }
-    all_.refresh_blocks_over(sc.cells);
+    const MaterialHeights::Blocks before = all_.refresh_blocks_over(sc.cells);
     std::vector<int> hits(points.size(), -1);
     find_head_hits(all_, wide_head_, points, tips, hits);
     for (std::size_t k = 0; k < sc.cells.size(); ++k) heights[static_cast<std::size_t>(sc.cells[k])] = saved_[k];
-    all_.refresh_blocks_over(sc.cells);
+    all_.restore(before);
     if (e.shell == 0) {
       // The surface against itself: every shell lies at the same depth under it.
       test_.clear();
@@ -358,8 +359,20 @@ class ReachabilityWalk {
     cut_in_pass_[q] = 1;
     if (!changed_[q]) {
       changed_[q] = 1;
-      counts_valid_ = false;
+      // A few cells are looked at one by one; more, and the counts are made again.
+      if (changed_since_counts_.size() < kCellsBeforeRecount)
+        changed_since_counts_.push_back(static_cast<int>(q));
+      else
+        counts_valid_ = false;
     }
+  }
+
+  // True when a cell within 'r' cells (Chebyshev) of (x, y) changed since the pass before.
+  bool changed_near(int x, int y, int r) const {
+    if (changed_counts_.around(x, y, r) > 0) return true;
+    for (const int q : changed_since_counts_)
+      if (std::abs(q % grid_.columns - x) <= r && std::abs(q / grid_.columns - y) <= r) return true;
+    return false;
   }
 
   const CellGrid& grid_;
@@ -385,6 +398,9 @@ class ReachabilityWalk {
   std::vector<char> changed_;      // cells cut in this pass or the one before
   MarkedCellCounts changed_counts_{CellGrid{}, {}};
   bool counts_valid_ = false;
+  // Cells changed since changed_counts_ was made, while they are few.
+  static constexpr std::size_t kCellsBeforeRecount = 64;
+  std::vector<int> changed_since_counts_;
   bool changed_top_ = false;       // the shell being checked lost top-shell cells
 };
 

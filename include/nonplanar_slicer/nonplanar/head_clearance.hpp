@@ -2,6 +2,7 @@
 // exact question of the reachability check, answered block by block.
 #pragma once
 
+#include <utility>
 #include <vector>
 
 #include "nonplanar_slicer/geometry/head_underside.hpp"
@@ -50,8 +51,16 @@ class MaterialHeights {
   const CellGrid& grid() const { return grid_; }
   std::vector<float>& heights() { return heights_; }
   const std::vector<float>& heights() const { return heights_; }
-  // Recomputes the block maxima after heights() changed at 'cells' (and nowhere else).
-  void refresh_blocks_over(const std::vector<int>& cells);
+  // The block maxima as they were before a refresh, to put back with the heights.
+  struct Blocks {
+    std::vector<std::pair<std::size_t, float>> maxima;  // block, its maximum
+    float highest;
+  };
+  // Recomputes the block maxima after heights() changed at 'cells' (and nowhere else); returns
+  // what they were.
+  Blocks refresh_blocks_over(const std::vector<int>& cells);
+  // Puts back the block maxima 'refresh_blocks_over' returned, once heights() are as they were.
+  void restore(const Blocks& blocks);
   // Raises cell 'q' to 'top' (if lower), block maxima included.
   void raise(std::size_t q, float top) {
     if (top <= heights_[q]) return;
@@ -75,6 +84,7 @@ class MaterialHeights {
   int block_columns_ = 0, block_rows_ = 0;
   std::vector<float> heights_;
   std::vector<float> block_max_;
+  std::vector<char> stale_;  // scratch of refresh_blocks_over, per block
   float highest_ = -HeadUnderside::kNone;
 };
 
