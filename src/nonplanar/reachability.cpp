@@ -12,6 +12,8 @@
 
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
+#include <tbb/task_arena.h>
+#include <tbb/task_group.h>
 
 #include "nonplanar_slicer/geometry/polygon_ops.hpp"
 #include "nonplanar_slicer/nonplanar/cell_grid.hpp"
@@ -471,7 +473,8 @@ void record_verdict(const CellGrid& grid, SurfaceCells& sc, double min_area_mm2)
 ReachabilityResult check_reachability(const TriangleMesh& mesh, const std::vector<Layer>& layers,
                                       const std::vector<ExPolygons>& slices,
                                       std::vector<NonplanarSurface>& surfaces, const HeadUnderside& head,
-                                      const ReachabilityOptions& options) {
+                                      const ReachabilityOptions& options,
+                                      const std::function<void()>& alongside) {
   ReachabilityResult result;
   const CellGrid grid = grid_over(mesh, head.cell_mm());
   std::vector<NonplanarSurface*> walked;
@@ -482,7 +485,10 @@ ReachabilityResult check_reachability(const TriangleMesh& mesh, const std::vecto
   tbb::parallel_for(std::size_t(0), walked.size(), [&](std::size_t n) {
     cells[n] = surface_cells(mesh, grid, *walked[n], layers, options.shells);
   });
-  if (cells.empty()) return result;
+  if (cells.empty()) {
+    if (alongside) alongside();
+    return result;
+  }
   // The surface against itself: head and surface both at cell centres.
   // The two heads are independent: prepared side by side.
   std::unique_ptr<const HeadUnderside> centred, wide;
@@ -497,10 +503,15 @@ ReachabilityResult check_reachability(const TriangleMesh& mesh, const std::vecto
         wide_blocks = std::make_unique<const HeadBlocks>(*wide);
       });
   ReachabilityWalk walk(grid, layers, slices, cells, *blocks, *wide_blocks, options);
-  // Each pass only ever cuts, so the walk ends; it ends when a pass cuts nothing.
-  do {
-    ++result.passes;
-  } while (walk.run());
+  tbb::task_group side;
+  if (alongside) side.run(alongside);
+  // Each pass only ever cuts, so the walk ends; it ends when a pass cuts nothing. Isolated:
+  // waiting inside a pass, this thread does the walk's own work, not the side's.
+  tbb::this_task_arena::isolate([&] {
+    do {
+      ++result.passes;
+    } while (walk.run());
+  });
   std::vector<std::vector<ShellHole>> holes(cells.size());
   tbb::parallel_for(std::size_t(0), cells.size(), [&](std::size_t n) {
     SurfaceCells& sc = cells[n];
@@ -522,6 +533,7 @@ ReachabilityResult check_reachability(const TriangleMesh& mesh, const std::vecto
   });
   for (std::vector<ShellHole>& surface_holes : holes)
     for (ShellHole& hole : surface_holes) result.shell_holes.push_back(std::move(hole));
+  side.wait();
   return result;
 }
 

@@ -2,7 +2,6 @@
 #include "nonplanar_slicer/pipeline/slicer.hpp"
 
 #include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 #include <tbb/task_group.h>
 
 #include <algorithm>
@@ -114,22 +113,18 @@ RoomPlan plan_nonplanar(const PrintConfig& c, const TriangleMesh& mesh, const He
     for (const NonplanarSurface& s : result.surfaces)
       if (s.verdict != SurfaceVerdict::Rejected && stack_may_take(result.layers[i], s, c.top_solid_layers * c.layer_height_mm))
         untouched[i] = 0;
-  tbb::task_group side;
-  side.run([&] { alongside(untouched); });
   ReachabilityResult reach;
   if (head) {
     ReachabilityOptions options;
     options.shells = c.top_solid_layers;
     options.shell_height_mm = c.layer_height_mm;
     options.min_area_mm2 = c.nonplanar_min_area_mm2;
-    // Isolated: waiting inside the check, this thread does the check's own work, not the side's.
-    tbb::this_task_arena::isolate([&] {
-      reach = check_reachability(mesh, result.layers, slices_with_support(result.slices, support), result.surfaces,
-                                 *head, options);
-    });
+    reach = check_reachability(mesh, result.layers, slices_with_support(result.slices, support), result.surfaces,
+                               *head, options, [&] { alongside(untouched); });
     result.reachability_passes = reach.passes;
+  } else {
+    alongside(untouched);
   }
-  side.wait();
   const auto printed = std::count_if(result.surfaces.begin(), result.surfaces.end(),
                                      [](const NonplanarSurface& s) { return s.verdict != SurfaceVerdict::Rejected; });
   if (result.surfaces.empty()) {

@@ -2,6 +2,7 @@
 // point of each shell against the material printed before that point in the real print order.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "nonplanar_slicer/geometry/head_underside.hpp"
@@ -36,9 +37,12 @@ struct ReachabilityResult {
 // the shell itself), outside the tip zone 'head' carries. What is cut prints planar, which
 // adds material, so the walk repeats until nothing changes. Sets projection, verdict, reason,
 // kept_area_mm2 and collision_layer. 'slices' are the planar slices before room is made.
+// The walk's passes are one thread's work: 'alongside' (if any) runs beside them, and is done
+// when this returns.
 ReachabilityResult check_reachability(const TriangleMesh& mesh, const std::vector<Layer>& layers,
                                       const std::vector<ExPolygons>& slices,
                                       std::vector<NonplanarSurface>& surfaces, const HeadUnderside& head,
-                                      const ReachabilityOptions& options);
+                                      const ReachabilityOptions& options,
+                                      const std::function<void()>& alongside = {});
 
 }  // namespace nps
