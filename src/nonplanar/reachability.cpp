@@ -92,7 +92,7 @@ class ReachabilityWalk {
         wide_head_(wide_head),
         options_(options),
         all_(grid),
-        planar_(grid),
+        planar_(grid.size(), -HeadUnderside::kNone),
         test_(grid),
         owner_(grid.size(), -1),
         owner_cell_(grid.size(), -1),
@@ -124,6 +124,7 @@ class ReachabilityWalk {
     const double last_z = highest_surface + 1.5 * options.shell_height_mm;
     free_runs_.resize(layers.size());
     owned_cells_.resize(layers.size());
+    owned_free_.resize(layers.size());
     std::size_t walked = 0;
     while (walked < layers.size() && layers[walked].slice_z_mm <= last_z + 1e-9) ++walked;
     // Layers rasterised side by side; the buried cells joined in layer order after.
@@ -136,7 +137,10 @@ class ReachabilityWalk {
           const std::size_t q = grid.index(*it, run.y);
           const double above = layers[j].slice_z_mm - cell_height(q);
           if (above > 1e-6 && above <= 1.5 * options.shell_height_mm) buried[j].push_back(static_cast<int>(q));
-          if (!in_stack(q, layers[j].slice_z_mm, thickness)) continue;
+          if (!in_stack(q, layers[j].slice_z_mm, thickness)) {
+            owned_free_[j].push_back(static_cast<int>(q));
+            continue;
+          }
           if (*it > start) free_runs_[j].push_back({run.y, start, *it - 1});
           owned_cells_[j].push_back(static_cast<int>(grid.index(*it, run.y)));
           start = *it + 1;
@@ -192,7 +196,7 @@ class ReachabilityWalk {
     }
     std::fill(cut_in_pass_.begin(), cut_in_pass_.end(), 0);
     all_.clear();
-    planar_.clear();
+    std::fill(planar_.begin(), planar_.end(), -HeadUnderside::kNone);
     bool changed = false;
     std::size_t next = 0;
     for (std::size_t j = 0; j < layers_.size() && next < events_.size(); ++j) {
@@ -212,19 +216,16 @@ class ReachabilityWalk {
     const auto top = static_cast<float>(layers_[j].top_z_mm);
     for (const CellRun& run : free_runs_[j]) {
       float* all = &all_.heights()[grid_.index(run.x0, run.y)];
-      float* planar = &planar_.heights()[grid_.index(run.x0, run.y)];
-      for (int i = 0; i <= run.x1 - run.x0; ++i) {
-        all[i] = std::max(all[i], top);
-        planar[i] = std::max(planar[i], top);
-      }
+      for (int i = 0; i <= run.x1 - run.x0; ++i) all[i] = std::max(all[i], top);
       all_.note_raised(run.y, run.x0, run.x1, top);
     }
+    for (int cell : owned_free_[j]) planar_[static_cast<std::size_t>(cell)] = std::max(planar_[static_cast<std::size_t>(cell)], top);
     for (int cell : owned_cells_[j]) {
       const auto q = static_cast<std::size_t>(cell);
       // Only cells in a stack are listed here (the others print planar in every pass).
       if (surfaces_[static_cast<std::size_t>(owner_[q])].kept[static_cast<std::size_t>(owner_cell_[q])]) continue;
       all_.raise(q, top);
-      planar_.heights()[q] = std::max(planar_.heights()[q], top);
+      planar_[q] = std::max(planar_[q], top);
     }
   }
 
@@ -278,7 +279,7 @@ class ReachabilityWalk {
     for (std::size_t k = 0; k < sc.cells.size(); ++k) {
       const auto q = static_cast<std::size_t>(sc.cells[k]);
       saved_.push_back(heights[q]);
-      if (sc.kept[k] && owner_[q] == e.surface) heights[q] = planar_.heights()[q];
+      if (sc.kept[k] && owner_[q] == e.surface) heights[q] = planar_[q];
     }
     const MaterialHeights::Blocks before = all_.refresh_blocks_over(sc.cells);
     std::vector<int> hits(points.size(), -1);
@@ -385,9 +386,10 @@ class ReachabilityWalk {
   const ReachabilityOptions& options_;
   std::vector<std::vector<CellRun>> free_runs_;  // per layer: its runs of cells planar in every pass
   std::vector<std::vector<int>> owned_cells_;    // per layer: its cells in some surface's stack
+  std::vector<std::vector<int>> owned_free_;     // per layer: owned cells of its free runs
   std::vector<int> buried_;  // owned cells with a layer slice just above the surface, in layer order
   MaterialHeights all_;     // everything printed so far
-  MaterialHeights planar_;  // the planar layers alone
+  std::vector<float> planar_;  // the planar layers alone, over the owned cells (the only ones read)
   MaterialHeights test_;    // a surface's own shells, as one shell tests against them
   std::vector<float> saved_;  // all_ over a surface's cells while its own stack is lowered for a test
   std::vector<int> owner_;       // the surface (index) whose stack takes a cell, -1: none
