@@ -38,12 +38,14 @@ double LowPrinterShapes::reach_mm() const {
 }
 
 OffsetBox LowPrinterShapes::offset_box(double cell_mm) const {
-  // Offset cells are centred on multiples of the cell size.
+  // Offset cells are centred on multiples of the cell size; a cell more each way, so that no
+  // rounding at a box's edge leaves a cell of a shape outside.
   const auto offset = [&](double mm) { return static_cast<int>(std::floor(mm / cell_mm + 0.5)); };
   OffsetBox box;
   for (const Shape& shape : shapes_) {
     const fcl::AABBd placed = placed_box(*shape.object);
-    box = box.united({offset(placed.min_.x()), offset(placed.max_.x()), offset(placed.min_.y()), offset(placed.max_.y())});
+    box = box.united({offset(placed.min_.x()) - 1, offset(placed.max_.x()) + 1, offset(placed.min_.y()) - 1,
+                      offset(placed.max_.y()) + 1});
   }
   return box;
 }
