@@ -2,6 +2,8 @@
 // pipeline.
 #include "nonplanar_slicer/ros/slicer_node.hpp"
 
+#include <malloc.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -276,6 +278,12 @@ SlicerNode::JobOutcome SlicerNode::RunGuardedJob(const Slice::Request& request,
                                                  const nps::ProgressCallback& progress,
                                                  Slice::Response& response) {
   std::lock_guard<std::mutex> lock(job_mutex_);
+  // The job's buffers (tens of MB for a large part) are freed on the way out; the allocator's
+  // arenas (one per thread the job ran on) would otherwise keep them, and the node, serving
+  // for hours, would stand at the largest job's size. So they go back to the system.
+  struct ReleaseFreedMemory {
+    ~ReleaseFreedMemory() { malloc_trim(0); }
+  } release;
   const std::string job_id = "job-" + std::to_string(++job_counter_);
   response.job_id = job_id;
   JobOutcome outcome = JobOutcome::kFailed;
