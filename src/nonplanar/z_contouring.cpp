@@ -37,7 +37,6 @@ class ModelTops {
     cell_mm_ = std::max(0.25, std::sqrt(std::max(1e-6, size.x() * size.y()) / std::max<std::size_t>(1, up.size())) * 1.5);
     nx_ = std::max(1, static_cast<int>(std::ceil(size.x() / cell_mm_)));
     ny_ = std::max(1, static_cast<int>(std::ceil(size.y() / cell_mm_)));
-    std::vector<std::pair<std::size_t, std::uint32_t>> entries;
     for (std::size_t f : up) {
       Facet t{mesh.corner(f, 0), mesh.corner(f, 1), mesh.corner(f, 2)};
       const double area = cross(t.a, t.b, t.c.head<2>());
@@ -45,23 +44,20 @@ class ModelTops {
       t.inverse_area = 1.0 / area;
       t.z_min = std::min({t.a.z(), t.b.z(), t.c.z()});
       t.z_max = std::max({t.a.z(), t.b.z(), t.c.z()});
-      const auto id = static_cast<std::uint32_t>(facets_.size());
       facets_.push_back(t);
-      const int x0 = clamp_x(std::min({t.a.x(), t.b.x(), t.c.x()})), x1 = clamp_x(std::max({t.a.x(), t.b.x(), t.c.x()}));
-      const int y0 = clamp_y(std::min({t.a.y(), t.b.y(), t.c.y()})), y1 = clamp_y(std::max({t.a.y(), t.b.y(), t.c.y()}));
-      for (int y = y0; y <= y1; ++y)
-        for (int x = x0; x <= x1; ++x) entries.emplace_back(cell(x, y), id);
     }
-    std::sort(entries.begin(), entries.end());
+    // Each facet in every cell of its box, by a counting sort: one pass counts, one places.
     start_.assign(static_cast<std::size_t>(nx_) * ny_ + 1, 0);
     z_range_.assign(static_cast<std::size_t>(nx_) * ny_, {kInf, -kInf});
-    for (const auto& e : entries) {
-      ++start_[e.first + 1];
-      std::pair<double, double>& r = z_range_[e.first];
-      r = {std::min(r.first, facets_[e.second].z_min), std::max(r.second, facets_[e.second].z_max)};
-    }
+    for_each_cell_of_each_facet([&](std::size_t c, std::uint32_t id) {
+      ++start_[c + 1];
+      std::pair<double, double>& r = z_range_[c];
+      r = {std::min(r.first, facets_[id].z_min), std::max(r.second, facets_[id].z_max)};
+    });
     for (std::size_t k = 1; k < start_.size(); ++k) start_[k] += start_[k - 1];
-    for (const auto& e : entries) ids_.push_back(e.second);
+    ids_.resize(start_.back());
+    std::vector<std::uint32_t> next(start_.begin(), start_.end() - 1);
+    for_each_cell_of_each_facet([&](std::size_t c, std::uint32_t id) { ids_[next[c]++] = id; });
   }
 
   // The lowest upward facet over 'xy' from 'z_from' up to 'z_to' (NaN: none). Most samples of
@@ -87,6 +83,39 @@ class ModelTops {
     return found ? best : kNaN;
   }
 
+  // The part [t_lo, t_hi] of the segment a + t (b - a), 0 <= t <= 1, over which some facet lies
+  // between the two heights (false: none anywhere). Outside it no sample can move, and none is
+  // looked up. Errs wide: facets count a little beyond their edges, as lowest_within's do.
+  bool slab_span(const Vec2& a, const Vec2& b, double z_from, double z_to, double& t_lo, double& t_hi) const {
+    t_lo = kInf;
+    t_hi = -kInf;
+    const double ax = (a.x() - origin_.x()) / cell_mm_, ay = (a.y() - origin_.y()) / cell_mm_;
+    const double bx = (b.x() - origin_.x()) / cell_mm_, by = (b.y() - origin_.y()) / cell_mm_;
+    const int row0 = clamp_row(std::min(ay, by)), row1 = clamp_row(std::max(ay, by));
+    for (int y = row0; y <= row1; ++y) {
+      // The part of the segment in this row (the edge rows reach on: outside points clamp to them).
+      const double lo = y == 0 ? -kInf : y, hi = y == ny_ - 1 ? kInf : y + 1.0;
+      double x0 = std::min(ax, bx), x1 = std::max(ax, bx);
+      if (ay != by) {
+        const double t0 = std::clamp((lo - ay) / (by - ay), 0.0, 1.0), t1 = std::clamp((hi - ay) / (by - ay), 0.0, 1.0);
+        x0 = std::min(ax + t0 * (bx - ax), ax + t1 * (bx - ax));
+        x1 = std::max(ax + t0 * (bx - ax), ax + t1 * (bx - ax));
+      }
+      // A cell more each way: a sample on a cell's border may round into its neighbour.
+      const int c0 = std::clamp(static_cast<int>(std::floor(x0)) - 1, 0, nx_ - 1);
+      const int c1 = std::clamp(static_cast<int>(std::floor(x1)) + 1, 0, nx_ - 1);
+      for (int x = c0; x <= c1; ++x) {
+        const std::size_t k = cell(x, y);
+        if (z_range_[k].second < z_from || z_range_[k].first > z_to) continue;
+        for (std::uint32_t e = start_[k]; e < start_[k + 1]; ++e) {
+          const Facet& t = facets_[ids_[e]];
+          if (t.z_max >= z_from && t.z_min <= z_to) widen_by_facet(t, a, b, z_from, z_to, t_lo, t_hi);
+        }
+      }
+    }
+    return t_lo <= t_hi;
+  }
+
  private:
   struct Facet {
     Vec3 a, b, c;
@@ -94,11 +123,53 @@ class ModelTops {
     double z_min = 0.0, z_max = 0.0;
   };
   static constexpr double kInf = std::numeric_limits<double>::infinity();
+  template <typename Visit>
+  void for_each_cell_of_each_facet(Visit visit) const {
+    for (std::size_t id = 0; id < facets_.size(); ++id) {
+      const Facet& t = facets_[id];
+      const int x0 = clamp_x(std::min({t.a.x(), t.b.x(), t.c.x()})), x1 = clamp_x(std::max({t.a.x(), t.b.x(), t.c.x()}));
+      const int y0 = clamp_y(std::min({t.a.y(), t.b.y(), t.c.y()})), y1 = clamp_y(std::max({t.a.y(), t.b.y(), t.c.y()}));
+      for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) visit(cell(x, y), static_cast<std::uint32_t>(id));
+    }
+  }
+  // Widens [t_lo, t_hi] by the part of a + t (b - a) over 't' where its plane lies between
+  // the heights: barycentric coordinates and height are linear in t, so each bound is one
+  // division.
+  static void widen_by_facet(const Facet& f, const Vec2& a, const Vec2& b, double z_from, double z_to, double& t_lo,
+                             double& t_hi) {
+    const double a0 = cross(f.b, f.c, a) * f.inverse_area, a1 = cross(f.c, f.a, a) * f.inverse_area;
+    const double b0 = cross(f.b, f.c, b) * f.inverse_area, b1 = cross(f.c, f.a, b) * f.inverse_area;
+    const double za = a0 * f.a.z() + a1 * f.b.z() + (1.0 - a0 - a1) * f.c.z();
+    const double zb = b0 * f.a.z() + b1 * f.b.z() + (1.0 - b0 - b1) * f.c.z();
+    double lo = 0.0, hi = 1.0;
+    // v(t) = va + t (vb - va) >= low
+    const auto at_least = [&](double va, double vb, double low) {
+      const double d = vb - va;
+      if (std::abs(d) < 1e-15) {
+        if (va < low) hi = -1.0;
+        return;
+      }
+      const double t = (low - va) / d;
+      if (d > 0.0) lo = std::max(lo, t);
+      else hi = std::min(hi, t);
+    };
+    constexpr double kEdge = 1e-6;  // wider than lowest_within's 1e-9
+    at_least(a0, b0, -kEdge);
+    at_least(a1, b1, -kEdge);
+    at_least(1.0 - a0 - a1, 1.0 - b0 - b1, -kEdge);
+    at_least(za, zb, z_from - 1e-9);
+    at_least(-za, -zb, -z_to - 1e-9);
+    if (lo > hi) return;
+    t_lo = std::min(t_lo, lo);
+    t_hi = std::max(t_hi, hi);
+  }
   static double cross(const Vec3& o, const Vec3& u, const Vec2& v) {
     return (u.x() - o.x()) * (v.y() - o.y()) - (u.y() - o.y()) * (v.x() - o.x());
   }
   int clamp_x(double x) const { return std::clamp(static_cast<int>(std::floor((x - origin_.x()) / cell_mm_)), 0, nx_ - 1); }
   int clamp_y(double y) const { return std::clamp(static_cast<int>(std::floor((y - origin_.y()) / cell_mm_)), 0, ny_ - 1); }
+  int clamp_row(double grid_y) const { return std::clamp(static_cast<int>(std::floor(grid_y)), 0, ny_ - 1); }
   std::size_t cell(int x, int y) const { return static_cast<std::size_t>(y) * nx_ + x; }
 
   std::vector<Facet> facets_;
@@ -128,9 +199,13 @@ struct PathSamples {
   std::size_t moved_count = 0;
 };
 
-PathSamples sample_path(const ExtrusionPath& path, const Layer& layer, double next_cut_mm, const ModelTops& tops,
-                        double step_mm) {
-  PathSamples s;
+// Fills 's' (emptied first: one per thread keeps its buffers from path to path, as most paths
+// never leave their plane and are dropped).
+void sample_path(const ExtrusionPath& path, const Layer& layer, double next_cut_mm, const ModelTops& tops,
+                 double step_mm, PathSamples& s) {
+  s.points.clear();
+  s.moved.clear();
+  s.moved_count = 0;
   const double low = layer.slice_z_mm;
   const auto add = [&](const Vec3& p) {
     const double top = tops.lowest_within(p.head<2>(), low - 1e-6, next_cut_mm + 1e-9);
@@ -143,10 +218,19 @@ PathSamples sample_path(const ExtrusionPath& path, const Layer& layer, double ne
   for (std::size_t i = 1; i < path.points.size(); ++i) {
     const Vec3& a = path.points[i - 1];
     const Vec3& b = path.points[i];
+    double t_lo, t_hi;
+    if (!tops.slab_span(a.head<2>(), b.head<2>(), low - 1e-6, next_cut_mm + 1e-9, t_lo, t_hi)) {
+      add(b);  // stays planar all along: its inner samples would be dropped again
+      continue;
+    }
+    // Only the samples over the span (and one beyond each end) can move; the others are planar
+    // points on a straight line, which the simplification drops anyway.
     const int steps = std::max(1, static_cast<int>(std::ceil((b - a).head<2>().norm() / step_mm)));
-    for (int k = 1; k <= steps; ++k) add(a + (b - a) * (static_cast<double>(k) / steps));
+    const int first = std::max(1, static_cast<int>(std::floor(t_lo * steps)));
+    const int last = std::min(steps - 1, static_cast<int>(std::ceil(t_hi * steps)));
+    for (int k = first; k <= last; ++k) add(a + (b - a) * (static_cast<double>(k) / steps));
+    add(b);
   }
-  return s;
 }
 
 // What was printed so far, as the highest top per cell of the head's grid.
@@ -263,7 +347,10 @@ ZContouringReport contour_top_paths(const TriangleMesh& mesh, const std::vector<
       }
       samples.resize(chosen.size());
       tbb::parallel_for(std::size_t(0), chosen.size(), [&](std::size_t k) {
-        samples[k] = sample_path(lt.paths[chosen[k]], layer, next_cut, tops, options.sample_step_mm);
+        thread_local PathSamples scratch;
+        sample_path(lt.paths[chosen[k]], layer, next_cut, tops, options.sample_step_mm, scratch);
+        if (scratch.moved_count == 0) return;
+        samples[k] = scratch;
         samples[k].path = chosen[k];
       });
       samples.erase(std::remove_if(samples.begin(), samples.end(), [](const PathSamples& s) { return s.moved_count == 0; }),
@@ -292,11 +379,17 @@ ZContouringReport contour_top_paths(const TriangleMesh& mesh, const std::vector<
 
 namespace {
 
+// A split point whose lifted height and bead are this near the straight line between its
+// segment's ends adds a G-code move and nothing else.
+constexpr double kLiftToleranceMm = 0.002;
+
 // Splits every segment longer than 'tip_mm' 'tip_mm' / 2 from both ends, so a turn into a
-// steeper segment lifts the nozzle only within the tip's reach of the corner.
-void split_near_corners(ExtrusionPath& path, double tip_mm) {
+// steeper segment lifts the nozzle only within the tip's reach of the corner. Returns which
+// points are such splits.
+std::vector<char> split_near_corners(ExtrusionPath& path, double tip_mm) {
   std::vector<Vec3> points{path.points.front()};
   std::vector<double> beads{path.bead_heights_mm.front()};
+  std::vector<char> split{0};
   for (std::size_t i = 1; i < path.points.size(); ++i) {
     const Vec3& a = path.points[i - 1];
     const Vec3& b = path.points[i];
@@ -305,13 +398,45 @@ void split_near_corners(ExtrusionPath& path, double tip_mm) {
       for (double t : {0.5 * tip_mm / length, 1.0 - 0.5 * tip_mm / length}) {
         points.push_back(a + t * (b - a));
         beads.push_back(path.bead_heights_mm[i - 1] + t * (path.bead_heights_mm[i] - path.bead_heights_mm[i - 1]));
+        split.push_back(1);
       }
     }
     points.push_back(b);
     beads.push_back(path.bead_heights_mm[i]);
+    split.push_back(0);
   }
   path.points = std::move(points);
   path.bead_heights_mm = std::move(beads);
+  return split;
+}
+
+// Drops the two split points of a segment again where the lift came out the same along it
+// (its corners as steep as itself, as on most of a smooth shell).
+void drop_needless_splits(ExtrusionPath& path, const std::vector<char>& split) {
+  std::vector<char> keep(path.points.size(), 1);
+  for (std::size_t i = 1; i + 2 < path.points.size(); ++i) {
+    if (!split[i] || !split[i + 1]) continue;
+    const Vec3 &a = path.points[i - 1], &b = path.points[i + 2];
+    const double length = (b - a).head<2>().norm();
+    bool needed = false;
+    for (std::size_t k : {i, i + 1}) {
+      const double t = length > 0.0 ? (path.points[k] - a).head<2>().norm() / length : 0.0;
+      const double bead = path.bead_heights_mm[i - 1] + t * (path.bead_heights_mm[i + 2] - path.bead_heights_mm[i - 1]);
+      needed = needed || std::abs(a.z() + t * (b.z() - a.z()) - path.points[k].z()) > kLiftToleranceMm ||
+               std::abs(bead - path.bead_heights_mm[k]) > kLiftToleranceMm;
+    }
+    if (!needed) keep[i] = keep[i + 1] = 0;
+    ++i;
+  }
+  std::size_t out = 0;
+  for (std::size_t k = 0; k < path.points.size(); ++k) {
+    if (!keep[k]) continue;
+    path.points[out] = path.points[k];
+    path.bead_heights_mm[out] = path.bead_heights_mm[k];
+    ++out;
+  }
+  path.points.resize(out);
+  path.bead_heights_mm.resize(out);
 }
 
 // The flat tip stands on the bead within half a tip of its centre: it never needs to ride higher
@@ -350,7 +475,7 @@ void compensate_nozzle_slope(std::vector<LayerToolpaths>& toolpaths, double tip_
     for (ExtrusionPath& path : layer.paths) {
       if ((!path.nonplanar && !path.contoured) || path.points.size() < 2) continue;
       if (path.bead_heights_mm.size() != path.points.size()) path.bead_heights_mm.assign(path.points.size(), path.height_mm);
-      split_near_corners(path, tip_diameter_mm);
+      const std::vector<char> split = split_near_corners(path, tip_diameter_mm);
       // sin of the slope of each segment along the path (0 for a vertical or empty one).
       std::vector<double> sin_slope(path.points.size() - 1, 0.0);
       for (std::size_t i = 0; i + 1 < path.points.size(); ++i) {
@@ -367,6 +492,7 @@ void compensate_nozzle_slope(std::vector<LayerToolpaths>& toolpaths, double tip_
       }
       cap_by_rise_within(path.points, half_tip, lift);
       for (std::size_t i = 0; i < path.points.size(); ++i) path.points[i].z() += lift[i];
+      drop_needless_splits(path, split);
     }
   }
 }

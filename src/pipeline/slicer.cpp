@@ -151,9 +151,9 @@ RoomPlan plan_nonplanar(const PrintConfig& c, const TriangleMesh& mesh, const He
 }
 
 // Z contouring of the top layers and the nozzle's lift on slopes (issue 15). The head that
-// judged the nonplanar shells judges the contoured points too; slicing planar, the same head is
-// made for them alone (and the G-code's travels stay as they were).
-void finish_tops(const PrintConfig& c, const TriangleMesh& mesh, const PrinterModel* printer, SliceResult& result) {
+// judged the nonplanar shells judges the contoured points too (slicing planar, the same head
+// made for them alone).
+void finish_tops(const PrintConfig& c, const TriangleMesh& mesh, const HeadUnderside* head, SliceResult& result) {
   if (c.z_contouring) {
     ZContouringOptions options;
     options.min_z_mm = c.z_contouring_min_z_mm;
@@ -162,12 +162,6 @@ void finish_tops(const PrintConfig& c, const TriangleMesh& mesh, const PrinterMo
     options.gap_fill = c.z_contouring_gap_fill;
     options.perimeter = c.z_contouring_perimeter;
     options.solid_infill = c.z_contouring_solid_infill;
-    std::unique_ptr<HeadUnderside> own_head;
-    const HeadUnderside* head = result.head.get();
-    if (!head) {
-      own_head = make_head_underside(c, printer, result.part_bounds);
-      head = own_head.get();
-    }
     const ZContouringReport report =
         contour_top_paths(mesh, result.layers, result.slices, head, options, result.toolpaths);
     if (report.points_blocked > 0) {
@@ -278,9 +272,13 @@ SliceResult Slicer::plan_once(const TriangleMesh& mesh, const ProgressCallback& 
                      "; use thicker layers or raise the option max_layers");
   }
   // The head's underside needs only the part's size: it is made while the part is sliced.
+  // Slicing planar, Z contouring asks a head of its own: result.head would change the travels.
   tbb::task_group head_making;
-  if (c.nonplanar_layers)
-    head_making.run([&] { result.head = make_head_underside(c, printer_.get(), result.part_bounds); });
+  std::shared_ptr<const HeadUnderside> contour_head;
+  if (c.nonplanar_layers || c.z_contouring)
+    head_making.run([&] {
+      (c.nonplanar_layers ? result.head : contour_head) = make_head_underside(c, printer_.get(), result.part_bounds);
+    });
   std::vector<double> planes;
   for (const Layer& layer : result.layers) planes.push_back(layer.slice_z_mm);
   result.slices = slice_mesh(mesh, planes, &result.slice_report, progress);
@@ -402,7 +400,7 @@ SliceResult Slicer::plan_once(const TriangleMesh& mesh, const ProgressCallback& 
   if (!support_text.empty()) result.notes.push_back(support_text);
 
   if (c.z_contouring || c.nozzle_slope_compensation) report_progress(progress, {"top finish", 0.82, -1});
-  finish_tops(c, mesh, printer_.get(), result);
+  finish_tops(c, mesh, c.nonplanar_layers ? result.head.get() : contour_head.get(), result);
 
   // Contours too small for one line leave only the skirt: as empty a print as no contour at all.
   const bool prints_part = std::any_of(result.toolpaths.begin(), result.toolpaths.end(), [](const LayerToolpaths& l) {
