@@ -3,6 +3,7 @@
 #include "nonplanar_slicer/nonplanar/z_contouring.hpp"
 
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 #include <algorithm>
 #include <cmath>
@@ -37,6 +38,7 @@ class ModelTops {
     cell_mm_ = std::max(0.25, std::sqrt(std::max(1e-6, size.x() * size.y()) / std::max<std::size_t>(1, up.size())) * 1.5);
     nx_ = std::max(1, static_cast<int>(std::ceil(size.x() / cell_mm_)));
     ny_ = std::max(1, static_cast<int>(std::ceil(size.y() / cell_mm_)));
+    facets_.reserve(up.size());
     for (std::size_t f : up) {
       Facet t{mesh.corner(f, 0), mesh.corner(f, 1), mesh.corner(f, 2)};
       const double area = cross(t.a, t.b, t.c.head<2>());
@@ -55,10 +57,21 @@ class ModelTops {
       r = {std::min(r.first, facets_[id].z_min), std::max(r.second, facets_[id].z_max)};
     });
     for (std::size_t k = 1; k < start_.size(); ++k) start_[k] += start_[k - 1];
-    ids_.resize(start_.back());
+    entries_.resize(start_.back());
     std::vector<std::uint32_t> next(start_.begin(), start_.end() - 1);
-    for_each_cell_of_each_facet([&](std::size_t c, std::uint32_t id) { ids_[next[c]++] = id; });
+    for_each_cell_of_each_facet([&](std::size_t c, std::uint32_t id) {
+      const Facet& f = facets_[id];
+      // Rounded outwards: the entry's range is never narrower than the facet's.
+      entries_[next[c]++] = {std::nextafter(static_cast<float>(f.z_min), -std::numeric_limits<float>::infinity()),
+                             std::nextafter(static_cast<float>(f.z_max), std::numeric_limits<float>::infinity()), id};
+    });
   }
+
+  // A facet the segment a + t (b - a) crosses within a slab, and over which t.
+  struct Crossing {
+    std::uint32_t facet;
+    double t_lo, t_hi;
+  };
 
   // The lowest upward facet over 'xy' from 'z_from' up to 'z_to' (NaN: none). Most samples of
   // a layer's paths lie in cells whose facets are all above or all below the slab: those cost
@@ -68,51 +81,75 @@ class ModelTops {
     if (z_range_[k].second < z_from || z_range_[k].first > z_to) return kNaN;
     double best = z_to;
     bool found = false;
-    for (std::uint32_t e = start_[k]; e < start_[k + 1]; ++e) {
-      const Facet& t = facets_[ids_[e]];
-      if (t.z_max < z_from || t.z_min > best) continue;
-      const double l0 = cross(t.b, t.c, xy) * t.inverse_area, l1 = cross(t.c, t.a, xy) * t.inverse_area;
-      const double l2 = 1.0 - l0 - l1;
-      if (l0 < -1e-9 || l1 < -1e-9 || l2 < -1e-9) continue;
-      const double z = l0 * t.a.z() + l1 * t.b.z() + l2 * t.c.z();
-      if (z >= z_from && z <= best) {
-        best = z;
-        found = true;
-      }
-    }
+    for (std::uint32_t e = start_[k]; e < start_[k + 1]; ++e)
+      found = lower_top(facets_[entries_[e].facet], xy, z_from, best) || found;
     return found ? best : kNaN;
   }
 
-  // The part [t_lo, t_hi] of the segment a + t (b - a), 0 <= t <= 1, over which some facet lies
-  // between the two heights (false: none anywhere). Outside it no sample can move, and none is
-  // looked up. Errs wide: facets count a little beyond their edges, as lowest_within's do.
-  bool slab_span(const Vec2& a, const Vec2& b, double z_from, double z_to, double& t_lo, double& t_hi) const {
+  // lowest_within for the point at 't' of a segment, from its crossings (slab_crossings, in
+  // order of t_lo): the same answer, as every facet over the point within the slab is among
+  // them. Asked for rising t, 'first' skips the crossings that ended before.
+  double lowest_crossing(const std::vector<Crossing>& crossings, std::size_t& first, double t, const Vec2& xy,
+                         double z_from, double z_to) const {
+    while (first < crossings.size() && crossings[first].t_hi < t) ++first;
+    double best = z_to;
+    bool found = false;
+    for (std::size_t k = first; k < crossings.size() && crossings[k].t_lo <= t; ++k)
+      if (t <= crossings[k].t_hi) found = lower_top(facets_[crossings[k].facet], xy, z_from, best) || found;
+    return found ? best : kNaN;
+  }
+
+  // The facets the segment a + t (b - a), 0 <= t <= 1, crosses between the two heights, each
+  // with its span of t, and the span of them all, [t_lo, t_hi] (false: none anywhere). Outside
+  // it no sample can move, and none is looked up. Errs wide: facets count a little beyond their
+  // edges and heights, as lowest_within's do.
+  bool slab_crossings(const Vec2& a, const Vec2& b, double z_from, double z_to, std::vector<Crossing>& crossings,
+                      double& t_lo, double& t_hi) const {
+    crossings.clear();
     t_lo = kInf;
     t_hi = -kInf;
+    // A facet in several cells along the segment is looked at once: the mark of this call.
+    thread_local std::vector<std::uint32_t> seen;
+    thread_local std::uint32_t mark = 0;
+    if (seen.size() < facets_.size()) seen.resize(facets_.size(), 0);
+    if (++mark == 0) {
+      std::fill(seen.begin(), seen.end(), 0);
+      mark = 1;
+    }
     const double ax = (a.x() - origin_.x()) / cell_mm_, ay = (a.y() - origin_.y()) / cell_mm_;
     const double bx = (b.x() - origin_.x()) / cell_mm_, by = (b.y() - origin_.y()) / cell_mm_;
-    const int row0 = clamp_row(std::min(ay, by)), row1 = clamp_row(std::max(ay, by));
+    // The cells the segment passes through, and those within a hair of it: a sample on a cell's
+    // border may round into its neighbour.
+    constexpr double kHair = 1e-6;
+    const int row0 = clamp_row(std::min(ay, by) - kHair), row1 = clamp_row(std::max(ay, by) + kHair);
     for (int y = row0; y <= row1; ++y) {
       // The part of the segment in this row (the edge rows reach on: outside points clamp to them).
-      const double lo = y == 0 ? -kInf : y, hi = y == ny_ - 1 ? kInf : y + 1.0;
+      const double lo = y == 0 ? -kInf : y - kHair, hi = y == ny_ - 1 ? kInf : y + 1.0 + kHair;
       double x0 = std::min(ax, bx), x1 = std::max(ax, bx);
       if (ay != by) {
         const double t0 = std::clamp((lo - ay) / (by - ay), 0.0, 1.0), t1 = std::clamp((hi - ay) / (by - ay), 0.0, 1.0);
         x0 = std::min(ax + t0 * (bx - ax), ax + t1 * (bx - ax));
         x1 = std::max(ax + t0 * (bx - ax), ax + t1 * (bx - ax));
       }
-      // A cell more each way: a sample on a cell's border may round into its neighbour.
-      const int c0 = std::clamp(static_cast<int>(std::floor(x0)) - 1, 0, nx_ - 1);
-      const int c1 = std::clamp(static_cast<int>(std::floor(x1)) + 1, 0, nx_ - 1);
+      const int c0 = std::clamp(static_cast<int>(std::floor(x0 - kHair)), 0, nx_ - 1);
+      const int c1 = std::clamp(static_cast<int>(std::floor(x1 + kHair)), 0, nx_ - 1);
       for (int x = c0; x <= c1; ++x) {
         const std::size_t k = cell(x, y);
         if (z_range_[k].second < z_from || z_range_[k].first > z_to) continue;
         for (std::uint32_t e = start_[k]; e < start_[k + 1]; ++e) {
-          const Facet& t = facets_[ids_[e]];
-          if (t.z_max >= z_from && t.z_min <= z_to) widen_by_facet(t, a, b, z_from, z_to, t_lo, t_hi);
+          const Entry& entry = entries_[e];
+          if (entry.z_max < z_from || entry.z_min > z_to || seen[entry.facet] == mark) continue;
+          seen[entry.facet] = mark;
+          const std::uint32_t id = entry.facet;
+          double lo, hi;
+          if (!span_over(facets_[id], a, b, z_from, z_to, lo, hi)) continue;
+          crossings.push_back({id, lo, hi});
+          t_lo = std::min(t_lo, lo);
+          t_hi = std::max(t_hi, hi);
         }
       }
     }
+    std::sort(crossings.begin(), crossings.end(), [](const Crossing& p, const Crossing& q) { return p.t_lo < q.t_lo; });
     return t_lo <= t_hi;
   }
 
@@ -133,16 +170,29 @@ class ModelTops {
         for (int x = x0; x <= x1; ++x) visit(cell(x, y), static_cast<std::uint32_t>(id));
     }
   }
-  // Widens [t_lo, t_hi] by the part of a + t (b - a) over 't' where its plane lies between
-  // the heights: barycentric coordinates and height are linear in t, so each bound is one
-  // division.
-  static void widen_by_facet(const Facet& f, const Vec2& a, const Vec2& b, double z_from, double z_to, double& t_lo,
-                             double& t_hi) {
+  // Lowers 'best' to the top of facet 'f' over 'xy' when that lies from 'z_from' up to 'best'.
+  static bool lower_top(const Facet& f, const Vec2& xy, double z_from, double& best) {
+    if (f.z_max < z_from || f.z_min > best) return false;
+    const double l0 = cross(f.b, f.c, xy) * f.inverse_area, l1 = cross(f.c, f.a, xy) * f.inverse_area;
+    const double l2 = 1.0 - l0 - l1;
+    if (l0 < -1e-9 || l1 < -1e-9 || l2 < -1e-9) return false;
+    const double z = l0 * f.a.z() + l1 * f.b.z() + l2 * f.c.z();
+    if (z < z_from || z > best) return false;
+    best = z;
+    return true;
+  }
+
+  // The part [lo, hi] of a + t (b - a) over which 'f' lies between the heights (false: none):
+  // its barycentric coordinates and its height are linear in t, so each bound is one division.
+  // A little wider than lower_top's tests, and never narrower.
+  static bool span_over(const Facet& f, const Vec2& a, const Vec2& b, double z_from, double z_to, double& lo,
+                        double& hi) {
     const double a0 = cross(f.b, f.c, a) * f.inverse_area, a1 = cross(f.c, f.a, a) * f.inverse_area;
     const double b0 = cross(f.b, f.c, b) * f.inverse_area, b1 = cross(f.c, f.a, b) * f.inverse_area;
     const double za = a0 * f.a.z() + a1 * f.b.z() + (1.0 - a0 - a1) * f.c.z();
     const double zb = b0 * f.a.z() + b1 * f.b.z() + (1.0 - b0 - b1) * f.c.z();
-    double lo = 0.0, hi = 1.0;
+    lo = 0.0;
+    hi = 1.0;
     // v(t) = va + t (vb - va) >= low
     const auto at_least = [&](double va, double vb, double low) {
       const double d = vb - va;
@@ -154,16 +204,18 @@ class ModelTops {
       if (d > 0.0) lo = std::max(lo, t);
       else hi = std::min(hi, t);
     };
-    constexpr double kEdge = 1e-6;  // wider than lowest_within's 1e-9
+    constexpr double kEdge = 1e-6, kHeight = 1e-7;
     at_least(a0, b0, -kEdge);
     at_least(a1, b1, -kEdge);
     at_least(1.0 - a0 - a1, 1.0 - b0 - b1, -kEdge);
-    at_least(za, zb, z_from - 1e-9);
-    at_least(-za, -zb, -z_to - 1e-9);
-    if (lo > hi) return;
-    t_lo = std::min(t_lo, lo);
-    t_hi = std::max(t_hi, hi);
+    at_least(za, zb, z_from - kHeight);
+    at_least(-za, -zb, -z_to - kHeight);
+    // The samples' t are computed, not exact: a hair more each way.
+    lo -= 1e-9;
+    hi += 1e-9;
+    return lo <= hi;
   }
+
   static double cross(const Vec3& o, const Vec3& u, const Vec2& v) {
     return (u.x() - o.x()) * (v.y() - o.y()) - (u.y() - o.y()) * (v.x() - o.x());
   }
@@ -176,7 +228,13 @@ class ModelTops {
   Vec2 origin_ = Vec2::Zero();
   double cell_mm_ = 1.0;
   int nx_ = 1, ny_ = 1;
-  std::vector<std::uint32_t> start_, ids_;
+  // A facet in a cell, with its heights: the cells' lists are scanned without touching the facets.
+  struct Entry {
+    float z_min, z_max;
+    std::uint32_t facet;
+  };
+  std::vector<std::uint32_t> start_;
+  std::vector<Entry> entries_;
   std::vector<std::pair<double, double>> z_range_;  // per cell: lowest and highest z of its facets
 };
 
@@ -207,29 +265,37 @@ void sample_path(const ExtrusionPath& path, const Layer& layer, double next_cut_
   s.moved.clear();
   s.moved_count = 0;
   const double low = layer.slice_z_mm;
-  const auto add = [&](const Vec3& p) {
-    const double top = tops.lowest_within(p.head<2>(), low - 1e-6, next_cut_mm + 1e-9);
+  const double z_from = low - 1e-6, z_to = next_cut_mm + 1e-9;
+  // The top a sample moves to (NaN: none), from all facets or from its segment's crossings.
+  const auto add_with = [&](const Vec3& p, double top) {
     const bool moves = !std::isnan(top) && std::abs(top - p.z()) > kMovedMm;
     s.points.emplace_back(p.x(), p.y(), moves ? std::max(top, low) : p.z());
     s.moved.push_back(moves ? 1 : 0);
     s.moved_count += moves ? 1 : 0;
   };
-  add(path.points.front());
+  const Vec3& front = path.points.front();
+  add_with(front, tops.lowest_within(front.head<2>(), z_from, z_to));
+  thread_local std::vector<ModelTops::Crossing> crossings;
   for (std::size_t i = 1; i < path.points.size(); ++i) {
     const Vec3& a = path.points[i - 1];
     const Vec3& b = path.points[i];
     double t_lo, t_hi;
-    if (!tops.slab_span(a.head<2>(), b.head<2>(), low - 1e-6, next_cut_mm + 1e-9, t_lo, t_hi)) {
-      add(b);  // stays planar all along: its inner samples would be dropped again
+    if (!tops.slab_crossings(a.head<2>(), b.head<2>(), z_from, z_to, crossings, t_lo, t_hi)) {
+      add_with(b, kNaN);  // stays planar all along: its inner samples would be dropped again
       continue;
     }
     // Only the samples over the span (and one beyond each end) can move; the others are planar
     // points on a straight line, which the simplification drops anyway.
     const int steps = std::max(1, static_cast<int>(std::ceil((b - a).head<2>().norm() / step_mm)));
     const int first = std::max(1, static_cast<int>(std::floor(t_lo * steps)));
-    const int last = std::min(steps - 1, static_cast<int>(std::ceil(t_hi * steps)));
-    for (int k = first; k <= last; ++k) add(a + (b - a) * (static_cast<double>(k) / steps));
-    add(b);
+    const int last = std::min(steps, static_cast<int>(std::ceil(t_hi * steps)));
+    std::size_t open = 0;
+    for (int k = first; k <= last; ++k) {
+      const double t = static_cast<double>(k) / steps;
+      const Vec3 p = a + (b - a) * t;
+      add_with(p, tops.lowest_crossing(crossings, open, t, p.head<2>(), z_from, z_to));
+    }
+    if (last < steps) add_with(b, kNaN);
   }
 }
 
@@ -321,42 +387,47 @@ ZContouringReport contour_top_paths(const TriangleMesh& mesh, const std::vector<
                                     const std::vector<ExPolygons>& slices, const HeadUnderside* head,
                                     const ZContouringOptions& options, std::vector<LayerToolpaths>& toolpaths) {
   ZContouringReport report;
-  const ModelTops tops(mesh);
   const CellGrid grid = grid_over(mesh, head ? head->cell_mm() : kMaskCellMm);
+  std::unique_ptr<const ModelTops> model_tops;
   std::unique_ptr<PrintedSoFar> printed;
   std::unique_ptr<HeadUnderside> wide;
   std::unique_ptr<HeadBlocks> blocks;
-  if (head) {
-    printed = std::make_unique<PrintedSoFar>(grid);
-    // A tip anywhere in its cell against material anywhere in its own, as the shells are checked.
-    wide = std::make_unique<HeadUnderside>(head->widened_by_one_cell());
-    blocks = std::make_unique<HeadBlocks>(*wide);
-  }
+  tbb::parallel_invoke([&] { model_tops = std::make_unique<const ModelTops>(mesh); },
+                       [&] {
+                         if (!head) return;
+                         printed = std::make_unique<PrintedSoFar>(grid);
+                         // A tip anywhere in its cell against material anywhere in its own, as the
+                         // shells are checked.
+                         wide = std::make_unique<HeadUnderside>(head->widened_by_one_cell());
+                         blocks = std::make_unique<HeadBlocks>(*wide);
+                       });
+  const ModelTops& tops = *model_tops;
   const std::size_t n = std::min(layers.size(), toolpaths.size());
+  // Sampling reads only the planar paths and the model, and rasterising only the slices: both
+  // for all layers at once, side by side (a pass per layer would wait for its threads each time).
+  std::vector<std::vector<PathSamples>> samples_of(n);
+  std::vector<std::vector<CellRun>> slice_runs(printed ? std::min(n, slices.size()) : 0);
+  tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
+    const Layer& layer = layers[i];
+    if (i < slice_runs.size()) slice_runs[i] = rasterize(grid, slices[i]);
+    if (i == 0 || layer.bottom_z_mm < options.min_z_mm - 1e-9) return;
+    const double next_cut = i + 1 < layers.size() ? layers[i + 1].slice_z_mm : layer.top_z_mm + 0.5 * layer.height_mm();
+    thread_local PathSamples scratch;
+    const std::vector<ExtrusionPath>& paths = toolpaths[i].paths;
+    for (std::size_t p = 0; p < paths.size(); ++p) {
+      const ExtrusionPath& path = paths[p];
+      if (path.nonplanar || path.points.size() < 2 || !contours_role(options, path.role)) continue;
+      sample_path(path, layer, next_cut, tops, options.sample_step_mm, scratch);
+      if (scratch.moved_count == 0) continue;
+      samples_of[i].push_back(scratch);
+      samples_of[i].back().path = p;
+    }
+  });
   for (std::size_t i = 0; i < n; ++i) {
     const Layer& layer = layers[i];
     LayerToolpaths& lt = toolpaths[i];
-    const bool active = i > 0 && layer.bottom_z_mm >= options.min_z_mm - 1e-9;
-    const double next_cut = i + 1 < layers.size() ? layers[i + 1].slice_z_mm : layer.top_z_mm + 0.5 * layer.height_mm();
-    std::vector<PathSamples> samples;
-    if (active) {
-      std::vector<std::size_t> chosen;
-      for (std::size_t p = 0; p < lt.paths.size(); ++p) {
-        const ExtrusionPath& path = lt.paths[p];
-        if (!path.nonplanar && path.points.size() >= 2 && contours_role(options, path.role)) chosen.push_back(p);
-      }
-      samples.resize(chosen.size());
-      tbb::parallel_for(std::size_t(0), chosen.size(), [&](std::size_t k) {
-        thread_local PathSamples scratch;
-        sample_path(lt.paths[chosen[k]], layer, next_cut, tops, options.sample_step_mm, scratch);
-        if (scratch.moved_count == 0) return;
-        samples[k] = scratch;
-        samples[k].path = chosen[k];
-      });
-      samples.erase(std::remove_if(samples.begin(), samples.end(), [](const PathSamples& s) { return s.moved_count == 0; }),
-                    samples.end());
-    }
-    if (printed && i < slices.size()) printed->add_slice(rasterize(grid, slices[i]), layer.top_z_mm);
+    std::vector<PathSamples>& samples = samples_of[i];
+    if (i < slice_runs.size()) printed->add_slice(slice_runs[i], layer.top_z_mm);
     if (printed && !samples.empty()) report.points_blocked += drop_blocked(samples, *printed, *blocks);
     for (PathSamples& s : samples) {
       if (s.moved_count == 0) continue;
