@@ -452,7 +452,7 @@ namespace {
 
 // A split point whose lifted height and bead are this near the straight line between its
 // segment's ends adds a G-code move and nothing else.
-constexpr double kLiftToleranceMm = 0.002;
+constexpr double kLiftToleranceMm = 0.005;
 
 // Splits every segment longer than 'tip_mm' 'tip_mm' / 2 from both ends, so a turn into a
 // steeper segment lifts the nozzle only within the tip's reach of the corner. Returns which

@@ -23,7 +23,7 @@ struct ZContouringOptions {
   double sample_step_mm = 0.1;  // the surface is looked up this often along every path
   // Samples within this of the straight line between their neighbours are dropped again: only
   // where the surface bends does a segment split.
-  double tolerance_mm = 0.002;
+  double tolerance_mm = 0.005;
 };
 
 struct ZContouringReport {
