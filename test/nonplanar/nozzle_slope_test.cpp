@@ -1,4 +1,4 @@
-// The nozzle's lift on slopes (Jin et al. 2017) on paths the test lays out: an even slope and a short step.
+// The nozzle's lift on slopes (Jin et al. 2017) on paths the test lays out: an even slope, a short step and a smooth curve.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -62,6 +62,35 @@ TEST(NozzleSlopeLift, AShortStepLiftsTheTipByNoMoreThanTheStep) {
       EXPECT_NEAR(lift, 0.0, 1e-9) << "at x = " << p.x() << ": beyond the tip's reach of the step";
   }
   EXPECT_GT(highest, 0.5 * step) << "at the step the tip must still rise onto it";
+}
+
+// A shell over a sphere of 110 mm radius, in segments of 1.25 mm: each turns by 0.65 degrees,
+// so the lift changes by under 5 um from one to the next. The tip must stand at least as high
+// as every segment's own slope asks, and no higher than 5 um above the steeper of the two
+// slopes at a point; where the lift comes out straight along a segment, no split point stays.
+TEST(NozzleSlopeLift, ASmoothCurveLiftsEverySegmentEnoughAndAddsNoMoves) {
+  const double tip = 0.8, radius = 110.0;
+  std::vector<Vec3> arc;
+  for (int i = 0; i <= 16; ++i) {
+    const double x = 1.25 * i;  // the sphere's top at x = 30: slopes from 15.8 down to 5.2 degrees
+    arc.emplace_back(x, 0.0, std::sqrt(radius * radius - (30.0 - x) * (30.0 - x)));
+  }
+  const ExtrusionPath path = lifted(arc, tip);
+  EXPECT_EQ(path.points.size(), arc.size()) << "split points that lift nothing are moves for nothing";
+  const auto ask = [&](std::size_t segment) {  // D/2 sin of the slope of arc segment 'segment'
+    const Vec3 d = arc[segment + 1] - arc[segment];
+    return 0.5 * tip * std::abs(d.z()) / d.norm();
+  };
+  for (const Vec3& p : path.points) {
+    const double lift = p.z() - z_along(arc, p.x());
+    std::size_t k = 0;
+    while (k + 2 < arc.size() && p.x() > arc[k + 1].x() + 1e-9) ++k;
+    const bool at_corner = std::abs(p.x() - arc[k + 1].x()) < 1e-9 && k + 2 < arc.size();
+    const double own = at_corner ? std::max(ask(k), ask(k + 1)) : ask(k);
+    EXPECT_GE(lift, (at_corner ? std::min(ask(k), ask(k + 1)) : own) - 1e-9) << "at x = " << p.x() << ": the tip digs in";
+    EXPECT_LE(lift, own + 0.005 + 1e-9) << "at x = " << p.x() << ": higher than the slope asks";
+  }
+  for (double bead : path.bead_heights_mm) EXPECT_DOUBLE_EQ(bead, 0.2);
 }
 
 }  // namespace
