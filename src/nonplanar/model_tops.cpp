@@ -14,9 +14,9 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 template <typename Visit>
 void ModelTops::for_each_cell_of_each_facet(Visit visit) const {
   for (std::size_t id = 0; id < facets_.size(); ++id) {
-    const Facet& t = facets_[id];
-    const int x0 = clamp_x(std::min({t.a.x(), t.b.x(), t.c.x()})), x1 = clamp_x(std::max({t.a.x(), t.b.x(), t.c.x()}));
-    const int y0 = clamp_y(std::min({t.a.y(), t.b.y(), t.c.y()})), y1 = clamp_y(std::max({t.a.y(), t.b.y(), t.c.y()}));
+    const Vec3 &a = corner(facets_[id], 0), &b = corner(facets_[id], 1), &c = corner(facets_[id], 2);
+    const int x0 = clamp_x(std::min({a.x(), b.x(), c.x()})), x1 = clamp_x(std::max({a.x(), b.x(), c.x()}));
+    const int y0 = clamp_y(std::min({a.y(), b.y(), c.y()})), y1 = clamp_y(std::max({a.y(), b.y(), c.y()}));
     for (int y = y0; y <= y1; ++y)
       for (int x = x0; x <= x1; ++x) visit(cell(x, y), static_cast<std::uint32_t>(id));
   }
@@ -30,7 +30,7 @@ int ModelTops::clamp_y(double y) const {
 }
 int ModelTops::clamp_row(double grid_y) const { return std::clamp(static_cast<int>(std::floor(grid_y)), 0, ny_ - 1); }
 
-ModelTops::ModelTops(const TriangleMesh& mesh) {
+ModelTops::ModelTops(const TriangleMesh& mesh) : vertices_(mesh.vertices) {
   const BoundingBox3 b = mesh.bounds();
   std::vector<std::size_t> up;
   for (std::size_t f = 0; f < mesh.facet_count(); ++f)
@@ -43,12 +43,14 @@ ModelTops::ModelTops(const TriangleMesh& mesh) {
   ny_ = std::max(1, static_cast<int>(std::ceil(size.y() / cell_mm_)));
   facets_.reserve(up.size());
   for (std::size_t f : up) {
-    Facet t{mesh.corner(f, 0), mesh.corner(f, 1), mesh.corner(f, 2)};
-    const double area = cross(t.a, t.b, t.c.head<2>());
+    Facet t;
+    for (int k = 0; k < 3; ++k) t.corner[static_cast<std::size_t>(k)] = static_cast<std::uint32_t>(mesh.facets[f][static_cast<std::size_t>(k)]);
+    const Vec3 &a = corner(t, 0), &b = corner(t, 1), &c = corner(t, 2);
+    const double area = cross(a, b, c.head<2>());
     if (std::abs(area) < 1e-12) continue;  // vertical: no top of its own
     t.inverse_area = 1.0 / area;
-    t.z_min = std::min({t.a.z(), t.b.z(), t.c.z()});
-    t.z_max = std::max({t.a.z(), t.b.z(), t.c.z()});
+    t.z_min = std::min({a.z(), b.z(), c.z()});
+    t.z_max = std::max({a.z(), b.z(), c.z()});
     facets_.push_back(t);
   }
   // Each facet in every cell of its box, by a counting sort: one pass counts, one places.
@@ -140,25 +142,27 @@ bool ModelTops::slab_crossings(const Vec2& a, const Vec2& b, double z_from, doub
   return t_lo <= t_hi;
 }
 
-bool ModelTops::lower_top(const Facet& f, const Vec2& xy, double z_from, double& best) {
+bool ModelTops::lower_top(const Facet& f, const Vec2& xy, double z_from, double& best) const {
   if (f.z_max < z_from || f.z_min > best) return false;
-  const double l0 = cross(f.b, f.c, xy) * f.inverse_area, l1 = cross(f.c, f.a, xy) * f.inverse_area;
+  const Vec3 &a = corner(f, 0), &b = corner(f, 1), &c = corner(f, 2);
+  const double l0 = cross(b, c, xy) * f.inverse_area, l1 = cross(c, a, xy) * f.inverse_area;
   const double l2 = 1.0 - l0 - l1;
   if (l0 < -1e-9 || l1 < -1e-9 || l2 < -1e-9) return false;
-  const double z = l0 * f.a.z() + l1 * f.b.z() + l2 * f.c.z();
+  const double z = l0 * a.z() + l1 * b.z() + l2 * c.z();
   if (z < z_from || z > best) return false;
   best = z;
   return true;
 }
 
 bool ModelTops::span_over(const Facet& f, const Vec2& a, const Vec2& b, double z_from, double z_to, double& lo,
-                      double& hi) {
+                          double& hi) const {
+  const Vec3 &fa = corner(f, 0), &fb = corner(f, 1), &fc = corner(f, 2);
   // The barycentric coordinates and the height are linear in t: each bound is one division. The
   // bounds are a little wider than lower_top's tests, never narrower.
-  const double a0 = cross(f.b, f.c, a) * f.inverse_area, a1 = cross(f.c, f.a, a) * f.inverse_area;
-  const double b0 = cross(f.b, f.c, b) * f.inverse_area, b1 = cross(f.c, f.a, b) * f.inverse_area;
-  const double za = a0 * f.a.z() + a1 * f.b.z() + (1.0 - a0 - a1) * f.c.z();
-  const double zb = b0 * f.a.z() + b1 * f.b.z() + (1.0 - b0 - b1) * f.c.z();
+  const double a0 = cross(fb, fc, a) * f.inverse_area, a1 = cross(fc, fa, a) * f.inverse_area;
+  const double b0 = cross(fb, fc, b) * f.inverse_area, b1 = cross(fc, fa, b) * f.inverse_area;
+  const double za = a0 * fa.z() + a1 * fb.z() + (1.0 - a0 - a1) * fc.z();
+  const double zb = b0 * fa.z() + b1 * fb.z() + (1.0 - b0 - b1) * fc.z();
   lo = 0.0;
   hi = 1.0;
   // v(t) = va + t (vb - va) >= low

@@ -1,6 +1,7 @@
 // The upward facets of a mesh in a uniform XY grid, for Z contouring (private to nonplanar/).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <utility>
@@ -15,6 +16,7 @@ namespace nps {
 // crosses within a slab of heights.
 class ModelTops {
  public:
+  // Keeps a reference to the mesh's vertices: 'mesh' must outlive it.
   explicit ModelTops(const TriangleMesh& mesh);
 
   // A facet the segment a + t (b - a) crosses within a slab, and over which t.
@@ -41,8 +43,10 @@ class ModelTops {
                          double z_from, double z_to) const;
 
  private:
+  // The corners stay in the mesh: copies of them held the 1,000,000-facet quarter sphere's
+  // contoured planar slice at 218 MiB, not 163.
   struct Facet {
-    Vec3 a, b, c;
+    std::array<std::uint32_t, 3> corner{};
     double inverse_area = 0.0;
     double z_min = 0.0, z_max = 0.0;
   };
@@ -56,10 +60,11 @@ class ModelTops {
   template <typename Visit>
   void for_each_cell_of_each_facet(Visit visit) const;
   // Lowers 'best' to the top of facet 'f' over 'xy' when that lies from 'z_from' up to 'best'.
-  static bool lower_top(const Facet& f, const Vec2& xy, double z_from, double& best);
+  bool lower_top(const Facet& f, const Vec2& xy, double z_from, double& best) const;
   // The part [lo, hi] of a + t (b - a) over which 'f' lies between the heights (false: none).
-  static bool span_over(const Facet& f, const Vec2& a, const Vec2& b, double z_from, double z_to, double& lo,
-                        double& hi);
+  bool span_over(const Facet& f, const Vec2& a, const Vec2& b, double z_from, double z_to, double& lo,
+                 double& hi) const;
+  const Vec3& corner(const Facet& f, int k) const { return vertices_[f.corner[static_cast<std::size_t>(k)]]; }
   static double cross(const Vec3& o, const Vec3& u, const Vec2& v) {
     return (u.x() - o.x()) * (v.y() - o.y()) - (u.y() - o.y()) * (v.x() - o.x());
   }
@@ -68,6 +73,7 @@ class ModelTops {
   int clamp_row(double grid_y) const;
   std::size_t cell(int x, int y) const { return static_cast<std::size_t>(y) * nx_ + x; }
 
+  const std::vector<Vec3>& vertices_;
   std::vector<Facet> facets_;
   Vec2 origin_ = Vec2::Zero();
   double cell_mm_ = 1.0;
