@@ -44,7 +44,7 @@ class ModelTops {
 
  private:
   // The corners stay in the mesh: copies of them held the 1,000,000-facet quarter sphere's
-  // contoured planar slice at 218 MiB, not 163.
+  // contoured planar slice at 213 MiB, not 159.
   struct Facet {
     std::array<std::uint32_t, 3> corner{};
     double inverse_area = 0.0;
