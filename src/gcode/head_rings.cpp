@@ -13,8 +13,9 @@ std::vector<HeadRing> head_rings(const HeadUnderside* head) {
   const double reach = head->reach_cells() * cell;
   // Ring k spans inner_k = 2^(k-1) mm (0 for the first) to outer_k = 2^k mm, one cell wider on
   // both sides: in cells, squared, inner - 1 <= |d| <= outer + 1.
-  std::vector<double> near, far;
+  std::vector<double> outer_mm, near, far;
   for (double inner = 0.0, outer = 1.0; inner < reach + cell; inner = outer, outer *= 2.0) {
+    outer_mm.push_back(outer);
     near.push_back(std::max(0.0, inner / cell - 1.0));
     far.push_back(outer / cell + 1.0);
   }
@@ -30,7 +31,7 @@ std::vector<HeadRing> head_rings(const HeadUnderside* head) {
         if (d2 >= near[k] * near[k] && d2 <= far[k] * far[k]) lowest[k] = std::min(lowest[k], z);
     }
   for (std::size_t k = 0; k < near.size(); ++k) {
-    if (lowest[k] != HeadUnderside::kNone) rings.push_back({std::pow(2.0, static_cast<double>(k)) + cell, lowest[k]});
+    if (lowest[k] != HeadUnderside::kNone) rings.push_back({outer_mm[k] + cell, lowest[k]});
   }
   return rings;
 }

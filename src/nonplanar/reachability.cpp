@@ -5,9 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
-#include <map>
+#include <functional>
 #include <memory>
 
 #include <tbb/parallel_for.h>
