@@ -1,4 +1,4 @@
-// Part support: overhangs and support areas from the config, deferral next to nonplanar surfaces, notes.
+// Part support: overhangs and support areas from the config, deferral of what stands on nonplanar surfaces, notes.
 #include "nonplanar_slicer/pipeline/part_support.hpp"
 
 #include <algorithm>
@@ -38,6 +38,46 @@ double highest_under_bead(const SurfaceHeightField& surface, const Vec3& p, doub
   return highest;
 }
 
+
+// Corners of a support piece looked at, at most, per loop: enough to see a piece reach under the
+// surface, few enough to keep the height lookups cheap on long contours.
+constexpr std::size_t kCornerSamples = 64;
+
+// True when every corner of 'piece' (sampled) lies over a point of 'surface' below 'z_mm': the
+// piece stands above the surface, on it or on support standing on it.
+bool stands_above(const ExPolygon& piece, const SurfaceHeightField& surface, double z_mm) {
+  const auto above = [&](const Polygon& loop) {
+    const std::size_t step = std::max<std::size_t>(1, loop.size() / kCornerSamples);
+    for (std::size_t k = 0; k < loop.size(); k += step)
+      if (surface.height_at(unscaled_point(loop[k])) >= z_mm) return false;
+    return true;
+  };
+  return above(piece.contour) &&
+         std::all_of(piece.holes.begin(), piece.holes.end(), [&](const Polygon& hole) { return above(hole); });
+}
+
+// Takes out of 'areas' (support of a layer with top 'z_mm') what stands on the surface: the
+// pieces inside 'zone' (its projection) that rest on 'below' (support deferred in the layer under
+// it) or stand wholly above 'surface'. Support under the surface stays: it stands on the bed or on
+// the part below the surface, printed long before the surface's shells.
+ExPolygons take_standing(ExPolygons& areas, const ExPolygons& zone, const ExPolygons& below,
+                         const SurfaceHeightField& surface, double z_mm) {
+  if (areas.empty()) return {};
+  ExPolygons inside = intersection_ex(areas, zone);
+  if (inside.empty()) return {};
+  ExPolygons taken;
+  if (!below.empty()) {
+    taken = intersection_ex(inside, below);
+    if (!taken.empty()) inside = diff_ex(inside, below);
+  }
+  for (ExPolygon& piece : inside)
+    if (stands_above(piece, surface, z_mm)) taken.push_back(std::move(piece));
+  if (taken.empty()) return {};
+  taken = union_ex(taken);
+  areas = diff_ex(areas, taken);
+  return taken;
+}
+
 }  // namespace
 
 PartSupport plan_part_support(const PrintConfig& c, const TriangleMesh& mesh, const std::vector<Layer>& layers,
@@ -73,8 +113,8 @@ PartSupport plan_part_support(const PrintConfig& c, const TriangleMesh& mesh, co
   return support;
 }
 
-void defer_support_near_surfaces(PartSupport& support, const std::vector<NonplanarSurface>& surfaces,
-                                 const std::vector<Layer>& layers) {
+void defer_support_on_surfaces(PartSupport& support, const TriangleMesh& mesh,
+                               const std::vector<NonplanarSurface>& surfaces, const std::vector<Layer>& layers) {
   if (std::none_of(support.areas.begin(), support.areas.end(), has_support)) return;
   for (const NonplanarSurface& s : surfaces) {
     if (s.verdict == SurfaceVerdict::Rejected || s.found_projection.empty()) continue;
@@ -83,20 +123,35 @@ void defer_support_near_surfaces(PartSupport& support, const std::vector<Nonplan
     deferred.home_layer = home_layer_of(layers, s.z_max_mm);
     deferred.surface_area = s.found_projection;
     if (deferred.home_layer < 0) continue;
-    const ExPolygons& zone = s.found_projection;
+    const SurfaceHeightField surface(mesh, s.facets);
+    ExPolygons below;  // the support deferred in the layer below: what stands on it waits too
     for (int i = 0; i <= deferred.home_layer && i < static_cast<int>(support.areas.size()); ++i) {
       LayerSupport& here = support.areas[static_cast<std::size_t>(i)];
-      if (here.empty()) continue;
+      const double top = layers[static_cast<std::size_t>(i)].top_z_mm;
       LayerSupport moved;
-      moved.body = intersection_ex(here.body, zone);
-      moved.interface = intersection_ex(here.interface, zone);
-      if (moved.empty()) continue;
-      here.body = diff_ex(here.body, zone);
-      here.interface = diff_ex(here.interface, zone);
-      deferred.layers.emplace_back(i, std::move(moved));
+      moved.body = take_standing(here.body, s.found_projection, below, surface, top);
+      moved.interface = take_standing(here.interface, s.found_projection, below, surface, top);
+      below = union_ex(moved.body, moved.interface);
+      if (!moved.empty()) deferred.layers.emplace_back(i, std::move(moved));
     }
     if (!deferred.layers.empty()) support.deferred.push_back(std::move(deferred));
   }
+}
+
+void restore_support_of_rejected(PartSupport& support, const std::vector<NonplanarSurface>& surfaces) {
+  const auto rejected = [&](const DeferredSupport& d) {
+    const auto s = std::find_if(surfaces.begin(), surfaces.end(), [&](const NonplanarSurface& x) { return x.id == d.surface_id; });
+    return s == surfaces.end() || s->verdict == SurfaceVerdict::Rejected;
+  };
+  for (const DeferredSupport& d : support.deferred) {
+    if (!rejected(d)) continue;
+    for (const auto& [index, moved] : d.layers) {
+      LayerSupport& here = support.areas[static_cast<std::size_t>(index)];
+      here.body = union_ex(here.body, moved.body);
+      here.interface = union_ex(here.interface, moved.interface);
+    }
+  }
+  support.deferred.erase(std::remove_if(support.deferred.begin(), support.deferred.end(), rejected), support.deferred.end());
 }
 
 std::vector<ExPolygons> slices_with_support(const std::vector<ExPolygons>& slices, const PartSupport& support) {

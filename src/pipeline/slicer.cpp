@@ -88,7 +88,7 @@ std::vector<PlanarPath> first_layer_adhesion(const PrintConfig& config, const Ex
 
 // Finds the nonplanar surfaces, keeps what 'head' can reach of them and makes room for them;
 // notes say why when none is printed.
-// The support next to the surfaces waits for their shells; the rest is material the head meets.
+// The support standing on the surfaces waits for their shells; the rest is material the head meets.
 // 'alongside' runs while the head's reach is checked, with the layers (true) that making room
 // for the candidate surfaces cannot change.
 RoomPlan plan_nonplanar(const PrintConfig& c, const TriangleMesh& mesh, const HeadUnderside* head,
@@ -105,7 +105,7 @@ RoomPlan plan_nonplanar(const PrintConfig& c, const TriangleMesh& mesh, const He
   find.min_area_mm2 = c.nonplanar_min_area_mm2;
   find.resolution_mm = c.resolution_mm;
   result.surfaces = find_candidate_surfaces(mesh, find);
-  defer_support_near_surfaces(support, result.surfaces, result.layers);
+  defer_support_on_surfaces(support, mesh, result.surfaces, result.layers);
   // The check only rejects or clips candidates, so the layers their stacks may take now are all
   // that making room can change after it.
   std::vector<char> untouched(result.layers.size(), 1);
@@ -139,6 +139,7 @@ RoomPlan plan_nonplanar(const PrintConfig& c, const TriangleMesh& mesh, const He
     result.notes.push_back(only_flat ? "nonplanar: the part's upward surfaces are flat, which planar layers print exactly"
                                      : "nonplanar: every candidate surface was rejected (see the report); sliced planar");
   }
+  restore_support_of_rejected(support, result.surfaces);
   RoomPlan room = make_room(mesh, result.layers, result.slices, result.surfaces, c.top_solid_layers, c.layer_height_mm,
                             c.resolution_mm);
   // A lower shell the head cannot print where the top shell above it can: left out there.
@@ -381,12 +382,11 @@ SliceResult Slicer::plan_once(const TriangleMesh& mesh, const ProgressCallback& 
       auto& layer_paths = result.toolpaths.back().paths;
       layer_paths.insert(layer_paths.end(), std::make_move_iterator(paths.begin()), std::make_move_iterator(paths.end()));
     }
-    // Support standing on (or next to) a surface homed here, now that its shells are printed.
+    // Support standing on a surface homed here, now that its shells are printed: the one
+    // exception to the layer order besides the shells themselves (docs/print_order.md).
     for (const DeferredSupport& deferred : support.deferred) {
       if (deferred.home_layer != static_cast<int>(i)) continue;
-      const auto found = std::find_if(result.surfaces.begin(), result.surfaces.end(),
-                                      [&](const NonplanarSurface& s) { return s.id == deferred.surface_id; });
-      const SurfaceHeightField surface(mesh, found->facets);
+      const SurfaceHeightField& surface = *height_fields.at(deferred.surface_id);
       for (LayerToolpaths& layer : deferred_support_toolpaths(deferred, result.layers, surface, c, position))
         result.toolpaths.push_back(std::move(layer));
     }
