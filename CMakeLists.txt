@@ -160,7 +160,8 @@ if(CATKIN_ENABLE_TESTING OR NOT DEFINED CATKIN_ENABLE_TESTING)
     if(TEST_SOURCES)
       add_executable(test_${folder} ${TEST_SOURCES})
       list(APPEND NPS_TEST_TARGETS test_${folder})
-      target_link_libraries(test_${folder} PRIVATE nps_${folder} nps_core nps_test_support GTest::gtest_main)
+      # nps_sliced_part: every test that slices writes its G-code through the checker's print-order test.
+      target_link_libraries(test_${folder} PRIVATE nps_${folder} nps_core nps_test_support nps_sliced_part GTest::gtest_main)
       target_compile_definitions(test_${folder} PRIVATE
         NPS_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}" NPS_CLI="$<TARGET_FILE:nps_slice>"
         NPS_VIRTUAL_PRINTER="$<TARGET_FILE:nps_virtual_printer>")
@@ -185,7 +186,7 @@ option(NPS_REACHABILITY_CTEST "Run the reachability property tests (test_reachab
 if(CATKIN_ENABLE_TESTING OR NOT DEFINED CATKIN_ENABLE_TESTING)
   add_library(nps_sliced_part STATIC ${CMAKE_CURRENT_SOURCE_DIR}/test/reachability/sliced_part.cpp)
   target_include_directories(nps_sliced_part PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/test)
-  target_link_libraries(nps_sliced_part PUBLIC nps_check nps_core nps_test_support)
+  target_link_libraries(nps_sliced_part PUBLIC nps_check nps_core nps_test_support GTest::gtest)
   add_executable(test_checker ${CMAKE_CURRENT_SOURCE_DIR}/test/reachability/checker_can_fail_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test/reachability/generated_parts_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test/reachability/thesis_models_replay_test.cpp

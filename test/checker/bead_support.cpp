@@ -36,7 +36,7 @@ class BeadReplay {
         const double height = bead_height(m, p.z(), kind);
         if (kind == BeadKind::Wall) {
           ++report.wall_samples;
-          judge_wall(p, height, 0.5 * m.width_mm, drop);
+          if (judge_wall(p, height, 0.5 * m.width_mm, drop)) ++report.wall_samples_on_air;
         }
         if (kind == BeadKind::Support) ++report.support_samples;
         judge_gaps(p, height, 0.5 * m.width_mm, kind == BeadKind::Support, z_gap, xy_gap);
@@ -89,13 +89,15 @@ class BeadReplay {
     }
   }
 
-  void judge_wall(const Vec3& p, double height, double radius, Worst& drop) const {
+  // True when the wall at 'p' has nothing under it within max_drop_layers.
+  bool judge_wall(const Vec3& p, double height, double radius, Worst& drop) const {
     double highest = 0.0;  // the bed
     // Half a cell wider: a bead overlapping its neighbour by less than a cell still touches it.
     for_cells_near(p, radius + 0.5 * frame_.cell_mm, [&](std::size_t cell) { highest = std::max(highest, static_cast<double>(top_[cell])); });
     const double fall = p.z() - highest;
-    if (fall > o_.max_drop_layers * o_.layer_height_mm + o_.tolerance_mm && p.z() > height + o_.tolerance_mm)
-      worse(drop, p, fall, true);
+    if (fall <= o_.max_drop_layers * o_.layer_height_mm + o_.tolerance_mm || p.z() <= height + o_.tolerance_mm) return false;
+    worse(drop, p, fall, true);
+    return true;
   }
 
   void judge_gaps(const Vec3& p, double height, double radius, bool is_support, Worst& z_gap,

@@ -38,6 +38,7 @@ struct BeadSupportReport {
   std::vector<BeadFault> z_gap_faults;       // support closer than z_distance_mm under or over the part
   std::vector<BeadFault> xy_gap_faults;      // support closer than xy_distance_mm beside the part
   std::size_t wall_samples = 0, support_samples = 0;
+  std::size_t wall_samples_on_air = 0;  // wall samples (evenly spaced: a share of the length) on air
   double support_mm3 = 0.0;  // volume of the support beads (width x layer height x length)
 };
 

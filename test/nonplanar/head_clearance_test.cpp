@@ -11,6 +11,7 @@
 #include "nonplanar_slicer/geometry/polygon_ops.hpp"
 #include "nonplanar_slicer/pipeline/slicer.hpp"
 #include "support/mesh_models.hpp"
+#include "reachability/sliced_part.hpp"
 
 namespace nps {
 namespace {
@@ -204,7 +205,7 @@ TEST(NonplanarHeadClearance, NoTravelMovesDownThroughPrintedMaterial) {
     SCOPED_TRACE(m.name);
     SliceResult result = slicer.plan(m.mesh);
     std::ostringstream out;
-    slicer.write_gcode(result, out);
+    check::write_checked_gcode(slicer, result, out);
     std::string worst;
     EXPECT_EQ(travels_through_material(out.str(), worst), 0u) << "worst: " << worst;
   }

@@ -11,6 +11,7 @@
 #include "nonplanar_slicer/gcode/gcode_reader.hpp"
 #include "nonplanar_slicer/pipeline/slicer.hpp"
 #include "support/mesh_models.hpp"
+#include "reachability/sliced_part.hpp"
 
 namespace nps {
 namespace {
@@ -221,7 +222,7 @@ TEST(NonplanarShellGeometry, RampsUpToTheLimitPrintNonplanarAndSteeperOnesPlanar
       EXPECT_EQ(nonplanar, 0u) << "expected a planar print above the 20 degree limit";
     }
     std::ostringstream out;
-    slicer.write_gcode(result, out);
+    check::write_checked_gcode(slicer, result, out);
     std::string where;
     const double steepest = steepest_extrusion_deg(out.str(), where);
     EXPECT_LE(steepest, config.nonplanar_max_angle_deg + 0.5) << "steepest extrusion move at " << where;

@@ -9,6 +9,7 @@
 
 #include "nonplanar_slicer/pipeline/slicer.hpp"
 #include "support/mesh_models.hpp"
+#include "reachability/sliced_part.hpp"
 
 namespace nps {
 namespace {
@@ -141,7 +142,7 @@ TEST(NonplanarSurfaceReport, SlicingTheSamePartTwiceGivesTheSameGcodeBytes) {
   for (std::string& text : texts) {
     SliceResult result = slicer.plan(models::make_sphere_cap_block(60.0, 30.0, 4.0, 30));
     std::ostringstream out;
-    slicer.write_gcode(result, out);
+    check::write_checked_gcode(slicer, result, out);
     text = out.str();
   }
   ASSERT_FALSE(texts[0].empty());

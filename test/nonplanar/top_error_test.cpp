@@ -12,6 +12,7 @@
 #include "nonplanar_slicer/geometry/polygon_ops.hpp"
 #include "nonplanar_slicer/pipeline/slicer.hpp"
 #include "support/mesh_models.hpp"
+#include "reachability/sliced_part.hpp"
 
 namespace nps {
 namespace {
@@ -154,7 +155,7 @@ TEST(NonplanarTopError, PrintedTopFollowsTheModelTopFarCloserThanPlanarStairStep
 
 double extruded_volume_mm3(const Slicer& slicer, SliceResult& result) {
   std::ostringstream out;
-  slicer.write_gcode(result, out);
+  check::write_checked_gcode(slicer, result, out);
   return result.gcode.filament_volume_mm3;
 }
 

@@ -9,6 +9,7 @@
 #include "nonplanar_slicer/gcode/gcode_reader.hpp"
 #include "nonplanar_slicer/pipeline/slicer.hpp"
 #include "support/mesh_models.hpp"
+#include "reachability/sliced_part.hpp"
 
 namespace nps {
 namespace {
@@ -37,7 +38,7 @@ Printed print(const TriangleMesh& mesh, const PrintConfig& config) {
   Printed printed;
   printed.result = slicer.plan(mesh);
   std::ostringstream out;
-  slicer.write_gcode(printed.result, out);
+  check::write_checked_gcode(slicer, printed.result, out);
   printed.gcode = read_gcode_text(out.str(), "ironing");
   return printed;
 }

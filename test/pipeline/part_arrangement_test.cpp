@@ -18,6 +18,7 @@
 #include "support/input_error_expectation.hpp"
 #include "support/mesh_models.hpp"
 #include "support/temp_folder.hpp"
+#include "reachability/sliced_part.hpp"
 
 namespace nps {
 namespace {
@@ -52,7 +53,7 @@ Printed print_parts(std::vector<JobPart> parts, const PrintConfig& config) {
   Printed printed;
   printed.result = slicer.plan(arrange_parts(std::move(parts), config).mesh);
   std::ostringstream out;
-  slicer.write_gcode(printed.result, out);
+  check::write_checked_gcode(slicer, printed.result, out);
   printed.gcode = read_gcode_text(out.str(), "parts");
   return printed;
 }

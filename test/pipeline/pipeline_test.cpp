@@ -10,6 +10,7 @@
 #include "nonplanar_slicer/pipeline/slicer.hpp"
 #include "support/input_error_expectation.hpp"
 #include "support/mesh_models.hpp"
+#include "reachability/sliced_part.hpp"
 
 namespace nps {
 namespace {
@@ -32,7 +33,7 @@ Sliced slice(const TriangleMesh& mesh, const PrintConfig& config) {
   Slicer slicer(config);
   s.result = slicer.plan(mesh);
   std::ostringstream out;
-  slicer.write_gcode(s.result, out);
+  check::write_checked_gcode(slicer, s.result, out);
   s.gcode = out.str();
   s.parsed = read_gcode_text(s.gcode);
   return s;

@@ -1,9 +1,11 @@
 // Slices in-process (nps::Slicer) and judges the written G-code with nps::check, for the checker's tests.
 #include "reachability/sliced_part.hpp"
 
+#include <gtest/gtest.h>
+
 #include <sstream>
 
-#include "nonplanar_slicer/pipeline/slicer.hpp"
+#include "checker/print_order.hpp"
 
 namespace nps::check {
 
@@ -23,7 +25,7 @@ SlicedPart slice_and_judge(const TriangleMesh& mesh, const PrintConfig& config, 
   const Slicer slicer(config);
   SliceResult result = slicer.plan(mesh);
   std::ostringstream gcode;
-  slicer.write_gcode(result, gcode);
+  write_checked_gcode(slicer, result, gcode);
   SlicedPart part;
   part.gcode = gcode.str();
   for (const NonplanarSurface& s : result.surfaces)
@@ -33,6 +35,14 @@ SlicedPart slice_and_judge(const TriangleMesh& mesh, const PrintConfig& config, 
   place_part(placed, config);
   part.judgement = judge(placed, part.gcode, options, with_reachability);
   return part;
+}
+
+void write_checked_gcode(const Slicer& slicer, SliceResult& result, std::ostream& out) {
+  std::ostringstream text;
+  slicer.write_gcode(result, text);
+  const PrintOrderReport order = check_print_order(text.str(), slicer.config());
+  EXPECT_TRUE(order.holds()) << "print order: " << order.summary();
+  out << text.str();
 }
 
 }  // namespace nps::check

@@ -1,6 +1,7 @@
 // Slices a mesh in-process with a shipped profile and hands the G-code to the independent checker.
 #pragma once
 
+#include <ostream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -8,6 +9,7 @@
 #include "checker/part_judgement.hpp"
 #include "nonplanar_slicer/config/print_config.hpp"
 #include "nonplanar_slicer/geometry/triangle_mesh.hpp"
+#include "nonplanar_slicer/pipeline/slicer.hpp"
 
 namespace nps::check {
 
@@ -26,5 +28,10 @@ struct SlicedPart {
 SlicedPart slice_and_judge(const TriangleMesh& mesh, const PrintConfig& config, bool with_reachability);
 SlicedPart slice_and_judge(const TriangleMesh& mesh, const PrintConfig& config, bool with_reachability,
                            const CheckOptions& options);
+
+// Writes the G-code of 'result' to 'out' as slicer.write_gcode does, and fails the running test
+// unless the checker finds the print order held in it (print_order.hpp): every test that slices
+// a part writes its G-code through here.
+void write_checked_gcode(const Slicer& slicer, SliceResult& result, std::ostream& out);
 
 }  // namespace nps::check

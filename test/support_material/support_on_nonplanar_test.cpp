@@ -7,9 +7,11 @@
 
 #include "checker/bead_support.hpp"
 #include "checker/gcode_replay.hpp"
+#include "checker/print_order.hpp"
 #include "nonplanar_slicer/pipeline/slicer.hpp"
 #include "reachability/sliced_part.hpp"
 #include "support/mesh_models.hpp"
+#include "support/overhang_models.hpp"
 
 namespace nps {
 namespace {
@@ -27,7 +29,7 @@ void expect_support_on_the_cap(const TriangleMesh& part, const PrintConfig& c, d
                           [](const NonplanarSurface& s) { return s.verdict != SurfaceVerdict::Rejected; }))
       << "the cap should print nonplanar";
   std::ostringstream out;
-  slicer.write_gcode(result, out);
+  check::write_checked_gcode(slicer, result, out);
   const check::MoveList moves = check::read_moves(out.str(), c.extrusion_width_mm);
 
   // Where the block lies once placed.
@@ -103,9 +105,44 @@ TEST(SupportOnNonplanarTop, HoldsABridgeOverTheDomeTooLongToBridge) {
   std::ostringstream out;
   const Slicer slicer(bridged);
   SliceResult plain = slicer.plan(part);
-  slicer.write_gcode(plain, out);
+  check::write_checked_gcode(slicer, plain, out);
   EXPECT_EQ(out.str().find(";TYPE:Support material"), std::string::npos) << "a bridge within any length is not supported";
   EXPECT_NE(out.str().find(";TYPE:Bridge infill"), std::string::npos);
+}
+
+// PrusaSlicer's sample sphere in small (issue 22): the support under a sphere lies inside its cap's
+// projection but stands on the bed, so it is printed in its own layers, under the part, long
+// before the cap's shells; before the fix it waited for the cap and the nozzle came back down
+// through the whole sphere to print it.
+TEST(SupportUnderANonplanarCap, IsPrintedInLayerOrderBeforeThePartAboveIt) {
+  for (const char* mode : {"everywhere", "buildplate_only"}) {
+    SCOPED_TRACE(mode);
+    const TriangleMesh sphere = models::make_sphere(10.0, 24);
+    const PrintConfig c = check::shipped_profile("generic_marlin", {{"support", mode}, {"skirts", "0"}});
+    const Slicer slicer(c);
+    SliceResult result = slicer.plan(sphere);
+    ASSERT_TRUE(std::any_of(result.surfaces.begin(), result.surfaces.end(),
+                            [](const NonplanarSurface& s) { return s.verdict != SurfaceVerdict::Rejected; }))
+        << "the cap should print nonplanar";
+    std::ostringstream out;
+    slicer.write_gcode(result, out);
+    const check::MoveList moves = check::read_moves(out.str(), c.extrusion_width_mm);
+    // Every support bead lies under the sphere's lower half: each must come before the first
+    // bead of the part above its own height.
+    int support = 0, late = 0;
+    for (const check::Move& s : moves.moves) {
+      if (!s.extrusion || s.role < 0 || moves.roles[static_cast<std::size_t>(s.role)].rfind("Support material", 0) != 0) continue;
+      ++support;
+      const auto above = std::find_if(moves.moves.begin(), moves.moves.end(), [&](const check::Move& m) {
+        return m.extrusion && m.from.z() > s.from.z() + 1.0;
+      });
+      if (above != moves.moves.end() && above->line < s.line) ++late;
+    }
+    EXPECT_GT(support, 0) << "the sphere's underside needs support";
+    EXPECT_EQ(late, 0) << late << " of " << support << " support beads printed after the part 1 mm above them";
+    const check::PrintOrderReport order = check::check_print_order(out.str(), c);
+    EXPECT_TRUE(order.holds()) << order.summary();
+  }
 }
 
 TEST(SupportBuildplateOnly, KeepsTheColumnsOnTheBedAndNoneOnThePart) {
@@ -115,7 +152,7 @@ TEST(SupportBuildplateOnly, KeepsTheColumnsOnTheBedAndNoneOnThePart) {
   const Slicer slicer(c);
   SliceResult result = slicer.plan(part);
   std::ostringstream out;
-  slicer.write_gcode(result, out);
+  check::write_checked_gcode(slicer, result, out);
   const check::MoveList moves = check::read_moves(out.str(), c.extrusion_width_mm);
   TriangleMesh placed = part;
   place_part(placed, c);

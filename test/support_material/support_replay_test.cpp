@@ -33,7 +33,7 @@ Printed print(const TriangleMesh& mesh, const PrintConfig& config) {
   const Slicer slicer(config);
   p.result = slicer.plan(mesh);
   std::ostringstream out;
-  slicer.write_gcode(p.result, out);
+  check::write_checked_gcode(slicer, p.result, out);
   p.gcode = out.str();
   p.moves = check::read_moves(p.gcode, config.extrusion_width_mm);
   check::BeadSupportOptions o;

@@ -1,4 +1,5 @@
 // The independent checker from the shell: judge a sliced part's G-code, or write the generated parts as STL.
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -8,7 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "checker/bead_support.hpp"
 #include "checker/part_judgement.hpp"
+#include "checker/print_order.hpp"
 #include "nonplanar_slicer/io/mesh_reader.hpp"
 #include "nonplanar_slicer/pipeline/slicer.hpp"
 #include "support/generated_parts.hpp"
@@ -21,6 +24,11 @@ const char* kUsage =
     "         'collisions=.. reachable_mm2=.. kept_mm2=.. (of the reachable) kept_unreachable_mm2=.. ratio=..\n"
     "         path_error_mean_mm=.. (top shell nozzle path against the model top) ...'\n"
     "         then the collisions (up to N, default 5) and the candidate surfaces\n"
+    "       nps_check replay GCODE [--profile NAME|FILE] [--set key=value ...] [--violations N]\n"
+    "         replays GCODE alone (any slicer's) and prints one line 'order_violations=.. deepest_mm=..\n"
+    "         walls_on_air_pct=.. wall_samples=.. extruded_mm3=.. support_mm3=..': moves through material\n"
+    "         printed before them under the profile's head, wall length with nothing under it, volume;\n"
+    "         then up to N violations (default 3)\n"
     "       nps_check parts OUT_DIR [COUNT]\n"
     "         writes generated parts seed 1..COUNT (default 50) and the hand-made cases as binary STL\n";
 
@@ -71,6 +79,60 @@ void write_picture(const nps::check::Judgement& j, const std::string& path) {
       if (m & kCollisionTip) set(255, 0, 0);
       out.write(reinterpret_cast<const char*>(rgb), 3);
     }
+}
+
+// What the combination matrix asks of every G-code, ours or PrusaSlicer's (bench/corpus).
+int replay(const std::vector<std::string>& args) {
+  if (args.empty()) throw std::invalid_argument("replay needs GCODE");
+  std::string profile = "generic_marlin";
+  std::vector<std::pair<std::string, std::string>> sets;
+  std::size_t shown = 3;
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    const auto value = [&]() {
+      if (i + 1 >= args.size()) throw std::invalid_argument(args[i] + " needs a value");
+      return args[++i];
+    };
+    if (args[i] == "--profile") {
+      profile = value();
+    } else if (args[i] == "--set") {
+      const std::string kv = value();
+      const std::size_t eq = kv.find('=');
+      if (eq == std::string::npos) throw std::invalid_argument("--set takes key=value, got '" + kv + "'");
+      sets.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+    } else if (args[i] == "--violations") {
+      shown = std::stoul(value());
+    } else {
+      throw std::invalid_argument("unknown argument '" + args[i] + "'");
+    }
+  }
+  nps::PrintConfig config =
+      nps::load_profile(nps::resolve_profile_path(profile, nps::default_package_dir() + "/config/printers"));
+  for (const auto& [k, v] : sets) nps::set_option(config, k, v);
+  std::ifstream in(args[0], std::ios::binary);
+  if (!in) throw std::invalid_argument("cannot read G-code file '" + args[0] + "'");
+  std::stringstream text;
+  text << in.rdbuf();
+  const nps::check::PrintOrderReport order = nps::check::check_print_order(text.str(), config);
+  const nps::check::MoveList moves = nps::check::read_moves(text.str(), config.extrusion_width_mm);
+  nps::check::BeadSupportOptions o;
+  o.layer_height_mm = config.layer_height_mm;
+  o.first_layer_height_mm = config.first_layer_height_mm;
+  o.z_distance_mm = config.support_z_distance_mm;
+  o.xy_distance_mm = config.support_xy_distance_mm;
+  const nps::check::BeadSupportReport beads =
+      nps::check::check_bead_support(moves, nps::check::frame_for(moves, nps::Vec2::Zero(), nps::Vec2::Zero(), o.cell_mm), o);
+  // Only moves after a ;TYPE: count: a start G-code's prime line is no part of the print.
+  double filament_mm = 0.0;
+  for (const nps::check::Move& m : moves.moves)
+    if (m.extrusion && m.role >= 0) filament_mm += m.filament_mm;
+  const double area = 0.25 * M_PI * config.filament_diameter_mm * config.filament_diameter_mm;
+  std::printf("order_violations=%zu deepest_mm=%.3f walls_on_air_pct=%.3f wall_samples=%zu extruded_mm3=%.1f support_mm3=%.1f\n",
+              order.violations.size(), order.deepest_mm,
+              beads.wall_samples > 0 ? 100.0 * beads.wall_samples_on_air / beads.wall_samples : 0.0, beads.wall_samples,
+              filament_mm * area, beads.support_mm3);
+  for (std::size_t k = 0; k < order.violations.size() && k < shown; ++k)
+    std::printf("  %s\n", order.violations[k].describe().c_str());
+  return 0;
 }
 
 int judge(const std::vector<std::string>& args) {
@@ -131,6 +193,7 @@ int main(int argc, char** argv) {
   try {
     if (args.size() >= 2 && args[0] == "parts") return write_parts(args[1], args.size() > 2 ? std::stoi(args[2]) : 50);
     if (!args.empty() && args[0] == "judge") return judge(std::vector<std::string>(args.begin() + 1, args.end()));
+    if (!args.empty() && args[0] == "replay") return replay(std::vector<std::string>(args.begin() + 1, args.end()));
     std::fputs(kUsage, stderr);
     return 2;
   } catch (const std::exception& error) {
