@@ -29,30 +29,32 @@ void check_on_bed(const JobPart& part, const BoundingBox3& b, const PrintConfig&
                    (fit.off_bed ? "; move it (translation_mm, or a pose) or let it be arranged (center_on_bed: true)" : ""));
 }
 
-// Moves the parts in 'order' into rows across the bed, 'spacing' apart, and centres the group.
-void arrange_in_rows(std::vector<JobPart>& parts, const std::vector<std::size_t>& order, const PrintConfig& config) {
-  const double bed_x = config.bed_size_mm[0], bed_y = config.bed_size_mm[1], spacing = config.part_spacing_mm;
+// Moves the parts in 'order' into rows across the bed, 'gaps' apart (x within a row, y between
+// rows), and centres the group. 'why' says where the gaps come from, for the refusal.
+void arrange_in_rows(std::vector<JobPart>& parts, const std::vector<std::size_t>& order, const PrintConfig& config,
+                     const SequentialGaps& gaps, const std::string& why) {
+  const double bed_x = config.bed_size_mm[0], bed_y = config.bed_size_mm[1];
   std::vector<Vec2> corner(parts.size(), Vec2::Zero());  // where each part's box minimum goes
   double x = 0.0, y = 0.0, row_depth = 0.0, group_x = 0.0;
   for (std::size_t i : order) {
     const Vec3 size = parts[i].mesh.bounds().size();
     if (x > 0.0 && x + size.x() > bed_x) {  // next row
-      y += row_depth + spacing;
+      y += row_depth + gaps.y_mm;
       x = 0.0;
       row_depth = 0.0;
     }
     corner[i] = Vec2(x, y);
     group_x = std::max(group_x, x + size.x());
     row_depth = std::max(row_depth, size.y());
-    x += size.x() + spacing;
+    x += size.x() + gaps.x_mm;
   }
   const double group_y = y + row_depth;
   if (group_x > bed_x + kToleranceMm || group_y > bed_y + kToleranceMm) {
-    char text[300];
+    char text[400];
     std::snprintf(text, sizeof text,
-                  "the %zu parts to arrange need %.1f x %.1f mm with part_spacing_mm = %.1f, more than the bed "
+                  "the %zu parts to arrange need %.1f x %.1f mm with %s, more than the bed "
                   "(bed_size_mm = %.0f x %.0f); print fewer parts or scale them down",
-                  order.size(), group_x, group_y, spacing, bed_x, bed_y);
+                  order.size(), group_x, group_y, why.c_str(), bed_x, bed_y);
     throw InputError(text);
   }
   const Vec2 origin(0.5 * (bed_x - group_x), 0.5 * (bed_y - group_y));
@@ -139,7 +141,7 @@ PrintConfig config_for_arranged_mesh(PrintConfig config) {
   return config;
 }
 
-ArrangedParts arrange_parts(std::vector<JobPart> parts, const PrintConfig& config) {
+ArrangedParts arrange_parts(std::vector<JobPart> parts, const PrintConfig& config, const GapsForHeight& gaps_for) {
   if (parts.empty()) throw InputError("no part to print: the job lists no mesh");
   const Vec2 bed(config.bed_size_mm[0], config.bed_size_mm[1]);
   std::vector<std::size_t> arranged;
@@ -152,7 +154,20 @@ ArrangedParts arrange_parts(std::vector<JobPart> parts, const PrintConfig& confi
     if (parts[i].placement.center_on_bed) arranged.push_back(i);
   }
   // One part centred on the bed stays exactly where the single-part path puts it.
-  if (arranged.size() > 1) arrange_in_rows(parts, arranged, config);
+  if (arranged.size() > 1) {
+    SequentialGaps gaps{config.part_spacing_mm, config.part_spacing_mm};
+    char why[200];
+    std::snprintf(why, sizeof why, "part_spacing_mm = %.1f", config.part_spacing_mm);
+    if (gaps_for) {
+      double earlier = 0.0;  // the tallest part printed before the last
+      for (std::size_t k = 0; k + 1 < parts.size(); ++k) earlier = std::max(earlier, parts[k].mesh.bounds().size().z());
+      gaps = gaps_for(earlier);
+      std::snprintf(why, sizeof why,
+                    "the room the printhead needs beside parts %.1f mm tall printed before (%.1f mm in x, %.1f mm in y)",
+                    earlier, gaps.x_mm, gaps.y_mm);
+    }
+    arrange_in_rows(parts, arranged, config, gaps, why);
+  }
   ArrangedParts result;
   for (std::size_t i = 0; i < parts.size(); ++i) {
     result.bounds.push_back(parts[i].mesh.bounds());
@@ -183,10 +198,10 @@ SliceResult slice_parts(std::vector<JobPart> parts, const PrintConfig& config, c
   }
   const std::size_t count = parts.size();
   report_progress(progress, {"place", 0.04, -1});
-  ArrangedParts arranged = arrange_parts(std::move(parts), config);
-  SliceResult result;
-  if (config.sequential_printing && count > 1) {
-    std::shared_ptr<const PrinterModel> printer = slicer.printer();
+  std::shared_ptr<const PrinterModel> printer;
+  const bool sequential = config.sequential_printing && count > 1;
+  if (sequential) {
+    printer = slicer.printer();
     if (!printer) {
       if (config.printhead_urdf.empty()) {
         throw InputError("sequential_printing needs the printer's URDF to judge the gantry, but printhead_urdf is "
@@ -196,6 +211,14 @@ SliceResult slice_parts(std::vector<JobPart> parts, const PrintConfig& config, c
       printer = std::make_shared<PrinterModel>(
           PrinterModel::from_urdf_file(printhead_urdf_path(config, package_dir), package_dir));
     }
+  }
+  // Printed one after the other, arranged parts keep the head's room apart (PrusaSlicer arranges
+  // by its extruder clearance); printed together, part_spacing_mm.
+  GapsForHeight gaps_for;
+  if (sequential) gaps_for = [&](double earlier) { return sequential_gaps(*printer, config, earlier); };
+  ArrangedParts arranged = arrange_parts(std::move(parts), config, gaps_for);
+  SliceResult result;
+  if (sequential) {
     result = plan_sequential(arranged.placed, arranged.names, slicer, *printer, progress);
     notes.push_back(std::to_string(count) + " parts printed one after the other; the printer's URDF head and gantry "
                     "clear the parts printed before");

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "nonplanar_slicer/collision/head_collision_check.hpp"
+#include "nonplanar_slicer/collision/printer_underside.hpp"
 #include "nonplanar_slicer/common/error.hpp"
 #include "nonplanar_slicer/pipeline/head_review.hpp"
 
@@ -78,7 +79,8 @@ std::vector<LayerToolpaths> gantry_check_layers(const std::vector<SliceResult>& 
     probe.z_mm = own[i].z_mm;
     probe.height_mm = own[i].height_mm;
     for (const ExtrusionPath& path : own[i].paths) {
-      const bool outline = path.role == ExtrusionRole::ExternalPerimeter || path.role == ExtrusionRole::Skirt;
+      // A later part's skirt is not printed (append_part keeps the first part's only); its brim is.
+      const bool outline = path.role == ExtrusionRole::ExternalPerimeter || path.role == ExtrusionRole::Brim;
       if (!path.nonplanar && !(sampled && outline)) continue;
       ExtrusionPath tested = path;
       tested.nonplanar = true;
@@ -124,6 +126,19 @@ SliceResult plan_sequential(const std::vector<TriangleMesh>& placed, const std::
   SliceResult joined;
   for (std::size_t k = 0; k < parts.size(); ++k) append_part(joined, std::move(parts[k]), k == 0);
   return joined;
+}
+
+SequentialGaps sequential_gaps(const PrinterModel& printer, const PrintConfig& config, double earlier_height_mm) {
+  const double cell = config.collision_voxel_mm;
+  const Vec3 middle(0.5 * config.bed_size_mm[0], 0.5 * config.bed_size_mm[1], 0.0);
+  const LowPrinterShapes shapes(printer, middle, cell, earlier_height_mm);
+  const OffsetBox box = shapes.offset_box(cell);
+  SequentialGaps gaps;
+  gaps.x_mm = gaps.y_mm = config.part_spacing_mm;
+  if (box.empty()) return gaps;
+  gaps.x_mm = std::max(gaps.x_mm, (-box.x0 + 1) * cell);
+  gaps.y_mm = std::max(gaps.y_mm, (-box.y0 + 1) * cell);
+  return gaps;
 }
 
 }  // namespace nps

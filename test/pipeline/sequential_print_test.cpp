@@ -6,9 +6,11 @@
 #include <fstream>
 
 #include "nonplanar_slicer/gcode/gcode_reader.hpp"
+#include "nonplanar_slicer/collision/printer_model.hpp"
 #include "nonplanar_slicer/pipeline/part_arrangement.hpp"
 #include "support/input_error_expectation.hpp"
 #include "support/mesh_models.hpp"
+#include "support/overhang_models.hpp"
 #include "support/temp_folder.hpp"
 
 namespace nps {
@@ -88,6 +90,29 @@ TEST(SequentialPrint, APartTheGantryWouldHitIsRefusedNamingTheLinkAndBothParts) 
   // The other way round the gantry passes over the low part while the tall one grows.
   EXPECT_NO_THROW(print({box_at("low.stl", Vec3(10, 10, 5), 50, 50), box_at("tall.stl", Vec3(10, 10, 30), 120, 78)},
                         sequential_config()));
+}
+
+// Issue 22: PrusaSlicer's sphere and cone in one sequential job were arranged part_spacing_mm
+// (6 mm) apart, as for a job printed together, and refused. A sphere taller than e3d_slim's
+// gantry rods (16 mm above the tip) and a cylinder, both arranged: the rods rule out a row, so
+// the cylinder goes behind the sphere (+y) with the fan duct's 22 mm of room, and the job prints.
+TEST(SequentialPrint, ArrangedPartsGetTheRoomTheHeadNeedsAndPrint) {
+  std::vector<JobPart> parts(2);
+  parts[0].name = "sphere";
+  parts[0].mesh = models::make_sphere(15.5, 24);
+  parts[1].name = "cylinder";
+  parts[1].mesh = models::make_cylinder(14.0, 0.0, 25.0, 48);
+  const PrintConfig config = sequential_config();
+  const ArrangedParts arranged = arrange_parts(parts, config, [&](double earlier) {
+    return sequential_gaps(PrinterModel::from_urdf_file(printhead_urdf_path(config, NPS_SOURCE_DIR), NPS_SOURCE_DIR),
+                           config, earlier);
+  });
+  const BoundingBox3& sphere = arranged.bounds[0];
+  const BoundingBox3& cylinder = arranged.bounds[1];
+  EXPECT_GE(cylinder.min.y() - sphere.max.y(), 22.0) << "the fan duct (radius 22 mm) needs that much room behind the sphere";
+  EXPECT_LT(cylinder.min.x(), sphere.max.x()) << "a gantry rod 16 mm up rules out the row: the cylinder goes behind";
+  const ParsedGcode gcode = print(std::move(parts), config);
+  EXPECT_GT(gcode.moves.size(), 1000u);
 }
 
 }  // namespace

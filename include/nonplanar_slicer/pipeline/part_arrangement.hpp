@@ -1,12 +1,14 @@
 // Several parts in one job: each placed as asked or arranged, checked, merged into one mesh.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "nonplanar_slicer/common/progress.hpp"
 #include "nonplanar_slicer/config/print_config.hpp"
 #include "nonplanar_slicer/geometry/triangle_mesh.hpp"
+#include "nonplanar_slicer/pipeline/sequential_print.hpp"
 #include "nonplanar_slicer/pipeline/slicer.hpp"
 
 namespace nps {
@@ -35,7 +37,12 @@ struct ArrangedParts {
 // placement says. Throws InputError naming the part when one leaves the bed or is taller than
 // max_print_height_mm, and naming both parts, the height and the shared area when two parts'
 // cross-sections overlap at some layer.
-ArrangedParts arrange_parts(std::vector<JobPart> parts, const PrintConfig& config);
+// With 'gaps_for' (a sequential print) the gaps between arranged parts are those it gives for
+// the height of the tallest part printed before the last, instead of part_spacing_mm: the
+// parts go in print order, left to right and front (-y) to back, so every part printed before
+// another lies to its -x or -y side.
+using GapsForHeight = std::function<SequentialGaps(double earlier_height_mm)>;
+ArrangedParts arrange_parts(std::vector<JobPart> parts, const PrintConfig& config, const GapsForHeight& gaps_for = {});
 
 // 'config' with the placement that leaves an arranged mesh where it is (no scale, rotation or
 // move), for the Slicer that plans it.
