@@ -203,6 +203,15 @@ if(CATKIN_ENABLE_TESTING OR NOT DEFINED CATKIN_ENABLE_TESTING)
   add_executable(test_reachability ${CMAKE_CURRENT_SOURCE_DIR}/test/reachability/reachability_property_test.cpp)
   target_link_libraries(test_reachability PRIVATE nps_sliced_part TBB::tbb GTest::gtest_main)
   list(APPEND NPS_TEST_TARGETS test_reachability)
+  # The combination matrix's fixed sample on real models (issue 22): the corpus is prepared from
+  # Debian's packages by scripts/fetch_real_models (a fixture, cached in the build tree), every
+  # cell is sliced by nps_slice, replayed by nps_check and set against PrusaSlicer (bench/corpus).
+  add_test(NAME RealModelsFetch COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/fetch_real_models
+    ${CMAKE_CURRENT_BINARY_DIR}/real_models)
+  set_tests_properties(RealModelsFetch PROPERTIES FIXTURES_SETUP real_models TIMEOUT 1200 LABELS corpus)
+  add_test(NAME CorpusMatrixSample COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench/corpus --sample
+    --models ${CMAKE_CURRENT_BINARY_DIR}/real_models ${NPS_PROGRAM_DIR})
+  set_tests_properties(CorpusMatrixSample PROPERTIES FIXTURES_REQUIRED real_models TIMEOUT 1200 LABELS corpus)
   if(NPS_REACHABILITY_CTEST)
     # One process per head: its tests share one slicing of the 55 parts (a cache per process),
     # which a process per test (gtest_discover_tests) would repeat for each.

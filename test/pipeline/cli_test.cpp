@@ -12,6 +12,7 @@
 #include <limits>
 
 #include "nonplanar_slicer/io/mesh_reader.hpp"
+#include "reachability/sliced_part.hpp"
 #include "support/mesh_models.hpp"
 #include "support/temp_folder.hpp"
 
@@ -33,6 +34,7 @@ CliRun run_cli(const std::string& arguments) {
   while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.output.append(buffer.data(), n);
   const int status = pclose(pipe);
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  if (run.exit_code == 0) check::expect_cli_print_order(arguments);
   return run;
 }
 

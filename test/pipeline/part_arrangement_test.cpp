@@ -148,7 +148,9 @@ std::pair<int, std::string> run_cli(const std::string& arguments) {
   std::size_t n;
   while (pipe && (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) output.append(buffer.data(), n);
   const int status = pipe ? pclose(pipe) : -1;
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+  const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  if (code == 0) check::expect_cli_print_order(arguments);
+  return {code, output};
 }
 
 TEST(PartArrangement, TheCliTakesSeveralModelsEachWithItsOwnPlacement) {

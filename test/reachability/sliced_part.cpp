@@ -45,4 +45,40 @@ void write_checked_gcode(const Slicer& slicer, SliceResult& result, std::ostream
   out << text.str();
 }
 
+void expect_cli_print_order(const std::string& arguments) {
+  std::vector<std::string> words;
+  std::string word;
+  bool quoted = false, any = false;
+  for (const char c : arguments) {
+    if (c == '\'') {
+      quoted = !quoted;
+      any = true;
+    } else if (c == ' ' && !quoted) {
+      if (any) words.push_back(word);
+      word.clear();
+      any = false;
+    } else {
+      word += c;
+      any = true;
+    }
+  }
+  if (any) words.push_back(word);
+  std::string profile = "generic_marlin", gcode;
+  std::vector<std::pair<std::string, std::string>> sets;
+  for (std::size_t i = 0; i + 1 < words.size(); ++i) {
+    if (words[i] == "-o") gcode = words[i + 1];
+    if (words[i] == "--profile") profile = words[i + 1];
+    if (words[i] == "--set") {
+      const std::size_t eq = words[i + 1].find('=');
+      if (eq != std::string::npos) sets.emplace_back(words[i + 1].substr(0, eq), words[i + 1].substr(eq + 1));
+    }
+  }
+  if (gcode.empty()) return;
+  PrintConfig config = shipped_profile("generic_marlin");
+  if (profile != "generic_marlin") config = load_profile(resolve_profile_path(profile, default_package_dir() + "/config/printers"));
+  for (const auto& [key, value] : sets) set_option(config, key, value);
+  const PrintOrderReport order = check_print_order_of_file(gcode, config);
+  EXPECT_TRUE(order.holds()) << "print order of nps_slice " << arguments << ": " << order.summary();
+}
+
 }  // namespace nps::check

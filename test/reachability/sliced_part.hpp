@@ -34,4 +34,9 @@ SlicedPart slice_and_judge(const TriangleMesh& mesh, const PrintConfig& config, 
 // a part writes its G-code through here.
 void write_checked_gcode(const Slicer& slicer, SliceResult& result, std::ostream& out);
 
+// For a test that ran nps_slice with 'arguments' (as on its command line, single quotes allowed)
+// and got exit 0: fails the running test unless the checker finds the print order held in the
+// G-code of its -o, judged with the --profile and --set options given there.
+void expect_cli_print_order(const std::string& arguments);
+
 }  // namespace nps::check
