@@ -124,13 +124,15 @@ target_link_libraries(nps_make_models PRIVATE nps_test_support)
 set_target_properties(nps_make_models PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${NPS_PROGRAM_DIR})
 
 # The independent checker (test/checker, namespace nps::check): G-code replay against the head's
-# cone, top error, kept and brute-force reachable nonplanar area. It shares no code with
+# cone and its URDF links (read with urdfdom, meshes with assimp), top error, kept and brute-force reachable nonplanar area. It shares no code with
 # nonplanar/, collision/ or gcode/, so it cannot agree with them on a mistake.
 file(GLOB CHECK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/checker/*.cpp)
 add_library(nps_check STATIC ${CHECK_SOURCES})
 target_include_directories(nps_check PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/test)
 target_compile_options(nps_check PRIVATE -Wall -Wextra)
-target_link_libraries(nps_check PUBLIC nps_geometry nps_config TBB::tbb)
+target_link_libraries(nps_check PUBLIC nps_geometry nps_config TBB::tbb ${urdfdom_TARGETS} assimp::assimp)
+# Where options_from finds printhead_urdf unless $NPS_SHARE_DIR says otherwise (as the slicer does).
+target_compile_definitions(nps_check PRIVATE NPS_CHECK_PACKAGE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 # nps_check judge MODEL GCODE ... and nps_check parts OUT_DIR (the generated parts as STL).
 add_executable(nps_check_tool test/checker/tool/nps_check.cpp)
 set_target_properties(nps_check_tool PROPERTIES OUTPUT_NAME nps_check RUNTIME_OUTPUT_DIRECTORY ${NPS_PROGRAM_DIR})
@@ -187,6 +189,7 @@ if(CATKIN_ENABLE_TESTING OR NOT DEFINED CATKIN_ENABLE_TESTING)
   target_include_directories(nps_sliced_part PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/test)
   target_link_libraries(nps_sliced_part PUBLIC nps_check nps_core nps_test_support)
   add_executable(test_checker ${CMAKE_CURRENT_SOURCE_DIR}/test/reachability/checker_can_fail_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/test/reachability/checker_head_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test/reachability/generated_parts_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test/reachability/thesis_models_replay_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test/reachability/surface_finish_test.cpp)

@@ -2,6 +2,10 @@
 #include "checker/check_options.hpp"
 
 #include <cmath>
+#include <cstdlib>
+
+#include "checker/head_underside.hpp"
+#include "checker/urdf_head.hpp"
 
 namespace nps::check {
 
@@ -10,8 +14,21 @@ int LayerPlan::highest_layer_at_or_below(double z) const {
   return static_cast<int>(std::floor((z - first_layer_height_mm) / layer_height_mm + 1e-9));
 }
 
-CheckOptions options_from(const PrintConfig& config) {
+std::string checker_package_dir() {
+  if (const char* dir = std::getenv("NPS_SHARE_DIR")) return dir;
+  return NPS_CHECK_PACKAGE_DIR;
+}
+
+CheckOptions options_from(const PrintConfig& config, const std::string& package_dir) {
   CheckOptions o;
+  // The slicer's rule (README, "printers are plain URDF"): an absolute path as it is, else under the package.
+  const std::string& urdf = config.printhead_urdf;
+  if (config.collision_model != CollisionModel::Cone && !urdf.empty()) {
+    const std::string path = urdf[0] == '/' ? urdf : package_dir + "/" + urdf;
+    o.head = std::make_shared<const HeadUnderside>(HeadUnderside::from_model(read_urdf_head(path, package_dir)));
+  }
+  // Without a URDF the cone is all the checker knows of the head, whatever the model says.
+  o.cone_judges = config.collision_model != CollisionModel::Urdf || !o.head;
   o.cone.angle_deg = config.printhead_cone_angle_deg;
   o.cone.height_mm = config.printhead_cone_height_mm;
   o.cone.tip_clearance_mm = config.collision_tip_clearance_mm;

@@ -1,9 +1,14 @@
 // What the independent checker needs to know about the printer: the head's cone, the layer plan and the surface rules.
 #pragma once
 
+#include <memory>
+#include <string>
+
 #include "nonplanar_slicer/config/print_config.hpp"
 
 namespace nps::check {
+
+class HeadUnderside;
 
 // The head as the cone of the options: material at height dz above the tip and horizontal
 // distance r is hit when min(dz, height_mm) > r * tan(angle_deg) (columns are solid from below,
@@ -37,6 +42,10 @@ struct SurfaceRules {
 
 struct CheckOptions {
   Cone cone;
+  // What of the head judges every move: the cone (collision_model cone or both) and the URDF's
+  // links (urdf or both; 'head' null: none). Either way the cone's tip zone is the bead laid.
+  bool cone_judges = true;
+  std::shared_ptr<const HeadUnderside> head;
   LayerPlan layers;
   SurfaceRules surfaces;
   double cell_mm = 0.1;              // height field of deposited material
@@ -47,7 +56,11 @@ struct CheckOptions {
   double kept_margin_mm = 0.15;      // a depth-0 bead keeps the area this far beyond its half width
 };
 
-// The options 'config' prints with (cone, tip zone, layers, surface rules, line width).
-CheckOptions options_from(const PrintConfig& config);
+// Where the checker looks for urdf/ and config/: $NPS_SHARE_DIR, else the source tree it was built from.
+std::string checker_package_dir();
+
+// The options 'config' prints with (cone, head underside of printhead_urdf, tip zone, layers,
+// surface rules, line width). printhead_urdf is absolute or relative to 'package_dir'.
+CheckOptions options_from(const PrintConfig& config, const std::string& package_dir = checker_package_dir());
 
 }  // namespace nps::check

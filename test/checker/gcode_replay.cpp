@@ -1,9 +1,12 @@
-// G-code replay: beads go onto a height field as they are extruded, the cone is tested before each move deposits.
+// G-code replay: beads go onto a height field as they are extruded, the head (cone, URDF links) is tested before each move deposits.
 #include "checker/gcode_replay.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
+
+#include "checker/head_contact.hpp"
 
 namespace nps::check {
 namespace {
@@ -56,7 +59,10 @@ std::string Collision::describe() const {
   if (move_surface >= 0) out << " on surface " << move_surface << " depth " << move_depth_mm;
   out << ": tip " << point_text(tip) << ", material " << point_text(contact) << " of line " << contact_line;
   if (contact_surface >= 0) out << " (surface " << contact_surface << ")";
-  out << " is " << penetration_mm << " mm into the cone (" << horizontal_mm << " mm horizontally)";
+  if (part == "cone")
+    out << " is " << penetration_mm << " mm into the cone (" << horizontal_mm << " mm horizontally)";
+  else
+    out << " is " << penetration_mm << " mm into link '" << part << "' (" << horizontal_mm << " mm from the tip)";
   return out.str();
 }
 
@@ -79,29 +85,51 @@ Replay replay_moves(const MoveList& moves, const CheckOptions& o, const GridFram
   r.visible_surface.assign(frame.cell_count(), -1);
   r.kept_surface.assign(frame.cell_count(), -1);
   const double tan_angle = std::tan(o.cone.angle_deg * M_PI / 180.0);
+  const HeadUnderside* head = o.head.get();
+  // The lowest the head reaches below the tip's height (0 for the cone, whose apex is the tip).
+  double lowest = std::numeric_limits<double>::infinity();
+  if (o.cone_judges) lowest = 0.0;
+  if (head) lowest = std::min(lowest, head->lowest());
   bool first = true;
   for (const Move& m : moves.moves) {
     (m.extrusion ? r.extrusions : r.travels) += 1;
     const double reach = std::max((m.to - m.from).head<2>().norm(), std::abs(m.to.z() - m.from.z()));
     const int steps = std::max(1, static_cast<int>(std::ceil(reach / o.sample_step_mm)));
     Collision worst;
-    // No sample of a move that stays at or above all material can meet any (planar layers, lifts).
-    const bool clear_above =
-        static_cast<double>(r.printed.highest()) - std::min(m.from.z(), m.to.z()) <= o.min_penetration_mm;
+    // No sample of a move whose head stays above all material can meet any (planar layers, lifts).
+    const bool clear_above = static_cast<double>(r.printed.highest()) - std::min(m.from.z(), m.to.z()) - lowest <=
+                             o.min_penetration_mm;
     if (clear_above) r.samples += static_cast<std::size_t>(steps + (first ? 1 : 0));
     for (int k = first ? 0 : 1; !clear_above && k <= steps; ++k) {
       const Vec3 tip = m.from + (m.to - m.from) * (static_cast<double>(k) / steps);
       ++r.samples;
-      const ConeContact c =
-          r.printed.deepest_in_cone(tip, o.cone, std::max(o.min_penetration_mm, worst.penetration_mm));
-      if (!c.hit) continue;
-      worst.penetration_mm = c.penetration_mm;
-      worst.tip = tip;
-      worst.contact = c.point;
-      worst.contact_line = r.top_line[c.cell];
-      worst.contact_surface = r.top_surface[c.cell];
-      const double dz = std::min(c.point.z() - tip.z(), o.cone.height_mm);
-      worst.horizontal_mm = dz / tan_angle - (c.point - tip).head<2>().norm();
+      const double floor = std::max(o.min_penetration_mm, worst.penetration_mm);
+      if (o.cone_judges) {
+        const ConeContact c = r.printed.deepest_in_cone(tip, o.cone, floor);
+        if (c.hit) {
+          worst.penetration_mm = c.penetration_mm;
+          worst.tip = tip;
+          worst.contact = c.point;
+          worst.contact_line = r.top_line[c.cell];
+          worst.contact_surface = r.top_surface[c.cell];
+          worst.part = "cone";
+          const double dz = std::min(c.point.z() - tip.z(), o.cone.height_mm);
+          worst.horizontal_mm = dz / tan_angle - (c.point - tip).head<2>().norm();
+        }
+      }
+      if (head) {
+        const HeadContact h =
+            deepest_under_head(r.printed, *head, tip, o.cone, std::max(o.min_penetration_mm, worst.penetration_mm));
+        if (h.hit) {
+          worst.penetration_mm = h.penetration_mm;
+          worst.tip = tip;
+          worst.contact = h.point;
+          worst.contact_line = r.top_line[h.cell];
+          worst.contact_surface = r.top_surface[h.cell];
+          worst.part = head->parts()[static_cast<std::size_t>(h.part)];
+          worst.horizontal_mm = (h.point - tip).head<2>().norm();
+        }
+      }
     }
     first = false;
     if (worst.penetration_mm > 0.0) {

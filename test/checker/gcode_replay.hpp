@@ -7,18 +7,23 @@
 
 #include "checker/check_options.hpp"
 #include "checker/gcode_moves.hpp"
+#include "checker/head_underside.hpp"
 #include "checker/height_field.hpp"
 
 namespace nps::check {
 
-// One move whose cone met material deposited before it (its deepest sample).
+// One move whose head (cone or URDF link) met material deposited before it (its deepest sample).
 struct Collision {
   int line = 0;                 // G-code line of the move
   bool travel = false;          // false: an extrusion
   Vec3 tip = Vec3::Zero();      // nozzle tip at the deepest sample
-  Vec3 contact = Vec3::Zero();  // the material cell (centre, top) deepest in the cone
-  double penetration_mm = 0.0;  // material top (capped at the cone top) above the cone surface
-  double horizontal_mm = 0.0;   // how far the contact lies inside the cone horizontally
+  Vec3 contact = Vec3::Zero();  // the material cell (centre, top) deepest in the head
+  // Cone: material top (capped at the cone top) above the cone surface; a link: material top
+  // above the link's underside there.
+  double penetration_mm = 0.0;
+  // Cone: how far the contact lies inside the cone horizontally; a link: how far it is from the tip.
+  double horizontal_mm = 0.0;
+  std::string part;             // what of the head it hit: "cone" or the URDF link's name
   int contact_line = 0;         // G-code line of the bead that put the contact's top there
   int move_surface = -1;        // the move's ;NONPLANAR: surface (-1 planar)
   double move_depth_mm = 0.0;
@@ -44,8 +49,8 @@ struct Replay {
 // The frame covering every extrusion of 'moves' (widened by the bead width) and 'also_lo'..'also_hi'.
 GridFrame frame_for(const MoveList& moves, const Vec2& also_lo, const Vec2& also_hi, double cell_mm);
 
-// Replays 'moves' in order on 'frame': each move is cone-tested every sample_step_mm against
-// the material deposited before it, then an extrusion adds its bead (top at the nozzle Z, as wide
+// Replays 'moves' in order on 'frame': each move is tested every sample_step_mm against the
+// material deposited before it, under the cone and/or the URDF head of 'options', then an extrusion adds its bead (top at the nozzle Z, as wide
 // as its width; cells whose centre lies within half the width of the path).
 Replay replay_moves(const MoveList& moves, const CheckOptions& options, const GridFrame& frame);
 

@@ -60,6 +60,17 @@ class HeightField {
   // 'min_penetration_mm' are not hits). Prunes pyramid blocks whose maximum cannot reach it.
   ConeContact deepest_in_cone(const Vec3& tip, const Cone& cone, double min_penetration_mm) const;
 
+  // The max pyramid, for other queries that prune by it: level 0 are the cells, a block of
+  // level k covers 4^k x 4^k cells from cell (bx * 4^k, by * 4^k).
+  int level_count() const { return static_cast<int>(levels_.size()); }
+  int level_nx(int level) const { return level_nx_[static_cast<std::size_t>(level)]; }
+  int level_ny(int level) const { return level_ny_[static_cast<std::size_t>(level)]; }
+  float block_top(int level, int bx, int by) const {
+    const auto k = static_cast<std::size_t>(level);
+    return levels_[k][static_cast<std::size_t>(by) * static_cast<std::size_t>(level_nx_[k]) +
+                      static_cast<std::size_t>(bx)];
+  }
+
  private:
   struct Query;
   void descend(Query& q, int level, int bx, int by) const;
