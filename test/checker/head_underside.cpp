@@ -57,8 +57,12 @@ struct Raster {
     const auto plane_z = [&](const Vec2& p) {
       return t[0].z() - (n.x() * (p.x() - t[0].x()) + n.y() * (p.y() - t[0].y())) / n.z();
     };
+    const double z_min = std::min({t[0].z(), t[1].z(), t[2].z()});
     for (int iy = iy0; iy <= iy1; ++iy)
       for (int ix = ix0; ix <= ix1; ++ix) {
+        // Lowest triangles go first (from_model sorts them): most cells are already lower.
+        if (g.z[static_cast<std::size_t>(iy) * static_cast<std::size_t>(g.nx) + static_cast<std::size_t>(ix)] <= z_min)
+          continue;
         const Vec2 c0 = g.origin + Vec2(ix * g.cell_mm.x(), iy * g.cell_mm.y()), c1 = c0 + g.cell_mm;
         if (slanted) {
           const Vec2 corners[4] = {c0, Vec2(c1.x(), c0.y()), c1, Vec2(c0.x(), c1.y())};
@@ -168,12 +172,16 @@ HeadUnderside HeadUnderside::from_model(const HeadModel& head, double cell_mm, d
                                   std::to_string(hi.y() - lo.y()) + " mm: too large an underside grid");
     g.z.assign(static_cast<std::size_t>(g.nx) * static_cast<std::size_t>(g.ny), UndersideGrid::kNone);
     g.part.assign(g.z.size(), 0);
-    Raster r{g, {}, {}};
+    std::vector<std::pair<const std::array<Vec3, 3>*, std::uint16_t>> order;
     for (const HeadSolid* s : solids) {
       const auto part = static_cast<std::uint16_t>(u.parts_.size());
       u.parts_.push_back(s->link);
-      for (const auto& t : s->triangles) r.triangle(t, part);
+      for (const auto& t : s->triangles) order.emplace_back(&t, part);
     }
+    const auto low = [](const std::array<Vec3, 3>& t) { return std::min({t[0].z(), t[1].z(), t[2].z()}); };
+    std::stable_sort(order.begin(), order.end(), [&](const auto& a, const auto& b) { return low(*a.first) < low(*b.first); });
+    Raster r{g, {}, {}};
+    for (const auto& [t, part] : order) r.triangle(*t, part);
     build_levels(g);
     u.lowest_ = std::min(u.lowest_, static_cast<double>(g.levels.back()[0]));
     u.grids_.push_back(std::move(g));

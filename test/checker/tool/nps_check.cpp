@@ -20,7 +20,8 @@ const char* kUsage =
     "         replays GCODE (sliced from MODEL with that profile and those options) and prints one line\n"
     "         'collisions=.. reachable_mm2=.. kept_mm2=.. (of the reachable) kept_unreachable_mm2=.. ratio=..\n"
     "         path_error_mean_mm=.. (top shell nozzle path against the model top) ...'\n"
-    "         then the collisions (up to N, default 5) and the candidate surfaces\n"
+    "         then the collisions (up to N, default 5; each names what of the head it hit, 'cone' or\n"
+    "         a link of the profile's printhead_urdf) and the candidate surfaces\n"
     "       nps_check parts OUT_DIR [COUNT]\n"
     "         writes generated parts seed 1..COUNT (default 50) and the hand-made cases as binary STL\n";
 
