@@ -130,8 +130,10 @@ SliceResult plan_sequential(const std::vector<TriangleMesh>& placed, const std::
 
 SequentialGaps sequential_gaps(const PrinterModel& printer, const PrintConfig& config, double earlier_height_mm) {
   const double cell = config.collision_voxel_mm;
-  const Vec3 middle(0.5 * config.bed_size_mm[0], 0.5 * config.bed_size_mm[1], 0.0);
-  const LowPrinterShapes shapes(printer, middle, cell, earlier_height_mm);
+  // The tip at the bed's far corner: the head's links follow it, but a gantry rod that stays put
+  // along an axis then reaches back over the whole bed, as it does wherever the tip is.
+  const Vec3 far_corner(config.bed_size_mm[0], config.bed_size_mm[1], 0.0);
+  const LowPrinterShapes shapes(printer, far_corner, cell, earlier_height_mm);
   const OffsetBox box = shapes.offset_box(cell);
   SequentialGaps gaps;
   gaps.x_mm = gaps.y_mm = config.part_spacing_mm;

@@ -53,6 +53,10 @@ struct CheckOptions {
   double default_width_mm = 0.45;    // bead width until a ;WIDTH: comment says otherwise
   double reach_grid_mm = 0.2;        // grid of surface points the brute-force reachability tests
   double min_penetration_mm = 1e-3;  // deeper contacts are collisions (float noise stays below)
+  // A URDF link's contact counts only deeper than this: the link underside's 0.05 mm cells hold
+  // the lowest point over the whole cell, which on the nozzle's 43 degree flank reads up to
+  // 0.065 mm low, so shallower contacts cannot be told from none.
+  double link_tolerance_mm = 0.1;
   double kept_margin_mm = 0.15;      // a depth-0 bead keeps the area this far beyond its half width
 };
 

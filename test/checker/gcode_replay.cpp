@@ -119,7 +119,7 @@ Replay replay_moves(const MoveList& moves, const CheckOptions& o, const GridFram
       }
       if (head) {
         const HeadContact h =
-            deepest_under_head(r.printed, *head, tip, o.cone, std::max(o.min_penetration_mm, worst.penetration_mm));
+            deepest_under_head(r.printed, *head, tip, o.cone, std::max(o.link_tolerance_mm, worst.penetration_mm));
         if (h.hit) {
           worst.penetration_mm = h.penetration_mm;
           worst.tip = tip;

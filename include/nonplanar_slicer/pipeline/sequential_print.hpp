@@ -25,7 +25,8 @@ SliceResult plan_sequential(const std::vector<TriangleMesh>& placed, const std::
 // in a row and later rows to +y: how far the head and gantry of 'printer' reach from the tip
 // toward -x and -y (so over the parts printed before) with some part of them lower than
 // 'earlier_height_mm' above the tip, plus a voxel of margin, and at least part_spacing_mm. A
-// gantry rod along x below that height makes the x gap wider than any bed: one part per row.
+// gantry rod along x below that height (it spans the bed wherever the tip is) makes the x gap
+// wider than the bed: one part per row.
 struct SequentialGaps {
   double x_mm = 0.0, y_mm = 0.0;
 };
