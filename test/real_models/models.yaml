@@ -439,7 +439,7 @@ models:
     package: assimp-testmodels
     source: /usr/share/assimp/models/OBJ/concave_polygon.obj
     prepare: assimp
-    expect: slice
+    expect: refuse
     why: 'one flat concave polygon: no volume at all'
   - name: assimp_off_cube
     kind: assimp
@@ -729,7 +729,7 @@ models:
     member: data/meshes/cube-ouvert.off
     prepare: assimp
     expect: slice
-    why: 'open: a cube missing a face'
+    why: 'open: a cube missing one side face, so every layer's contour is open (the slicer refuses it now: no closed contour)'
   - name: cgal_hedra_open
     kind: cgal
     package: libcgal-demo
@@ -737,7 +737,7 @@ models:
     member: data/meshes/hedra_open.off
     prepare: assimp
     expect: slice
-    why: 'open: a polyhedron missing faces'
+    why: 'open: a polyhedron missing faces (it slices now to 0.02 cm3: 139 of 141 layers dropped)'
   - name: cgal_joint
     kind: cgal
     package: libcgal-demo
