@@ -729,7 +729,7 @@ models:
     member: data/meshes/cube-ouvert.off
     prepare: assimp
     expect: slice
-    why: 'open: a cube missing one side face, so every layer's contour is open (the slicer refuses it now: no closed contour)'
+    why: 'open: a cube missing one side face, so the contour of every layer is open (the slicer refuses it now: no closed contour)'
   - name: cgal_hedra_open
     kind: cgal
     package: libcgal-demo
