@@ -124,13 +124,15 @@ target_link_libraries(nps_make_models PRIVATE nps_test_support)
 set_target_properties(nps_make_models PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${NPS_PROGRAM_DIR})
 
 # The independent checker (test/checker, namespace nps::check): G-code replay against the head's
-# cone, top error, kept and brute-force reachable nonplanar area. It shares no code with
+# cone and its URDF links (read with urdfdom, meshes with assimp), top error, kept and brute-force reachable nonplanar area. It shares no code with
 # nonplanar/, collision/ or gcode/, so it cannot agree with them on a mistake.
 file(GLOB CHECK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/checker/*.cpp)
 add_library(nps_check STATIC ${CHECK_SOURCES})
 target_include_directories(nps_check PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/test)
 target_compile_options(nps_check PRIVATE -Wall -Wextra)
-target_link_libraries(nps_check PUBLIC nps_geometry nps_config TBB::tbb)
+target_link_libraries(nps_check PUBLIC nps_geometry nps_config TBB::tbb ${urdfdom_TARGETS} assimp::assimp)
+# Where options_from finds printhead_urdf unless $NPS_SHARE_DIR says otherwise (as the slicer does).
+target_compile_definitions(nps_check PRIVATE NPS_CHECK_PACKAGE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 # nps_check judge MODEL GCODE ... and nps_check parts OUT_DIR (the generated parts as STL).
 add_executable(nps_check_tool test/checker/tool/nps_check.cpp)
 set_target_properties(nps_check_tool PROPERTIES OUTPUT_NAME nps_check RUNTIME_OUTPUT_DIRECTORY ${NPS_PROGRAM_DIR})
@@ -160,7 +162,8 @@ if(CATKIN_ENABLE_TESTING OR NOT DEFINED CATKIN_ENABLE_TESTING)
     if(TEST_SOURCES)
       add_executable(test_${folder} ${TEST_SOURCES})
       list(APPEND NPS_TEST_TARGETS test_${folder})
-      target_link_libraries(test_${folder} PRIVATE nps_${folder} nps_core nps_test_support GTest::gtest_main)
+      # nps_sliced_part: every test that slices writes its G-code through the checker's print-order test.
+      target_link_libraries(test_${folder} PRIVATE nps_${folder} nps_core nps_test_support nps_sliced_part GTest::gtest_main)
       target_compile_definitions(test_${folder} PRIVATE
         NPS_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}" NPS_CLI="$<TARGET_FILE:nps_slice>"
         NPS_VIRTUAL_PRINTER="$<TARGET_FILE:nps_virtual_printer>")
@@ -185,8 +188,9 @@ option(NPS_REACHABILITY_CTEST "Run the reachability property tests (test_reachab
 if(CATKIN_ENABLE_TESTING OR NOT DEFINED CATKIN_ENABLE_TESTING)
   add_library(nps_sliced_part STATIC ${CMAKE_CURRENT_SOURCE_DIR}/test/reachability/sliced_part.cpp)
   target_include_directories(nps_sliced_part PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/test)
-  target_link_libraries(nps_sliced_part PUBLIC nps_check nps_core nps_test_support)
+  target_link_libraries(nps_sliced_part PUBLIC nps_check nps_core nps_test_support GTest::gtest)
   add_executable(test_checker ${CMAKE_CURRENT_SOURCE_DIR}/test/reachability/checker_can_fail_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/test/reachability/checker_head_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test/reachability/generated_parts_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test/reachability/thesis_models_replay_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test/reachability/surface_finish_test.cpp)
@@ -202,6 +206,15 @@ if(CATKIN_ENABLE_TESTING OR NOT DEFINED CATKIN_ENABLE_TESTING)
   add_executable(test_reachability ${CMAKE_CURRENT_SOURCE_DIR}/test/reachability/reachability_property_test.cpp)
   target_link_libraries(test_reachability PRIVATE nps_sliced_part TBB::tbb GTest::gtest_main)
   list(APPEND NPS_TEST_TARGETS test_reachability)
+  # The combination matrix's fixed sample on real models (issue 22): the corpus is prepared from
+  # Debian's packages by scripts/fetch_real_models (a fixture, cached in the build tree), every
+  # cell is sliced by nps_slice, replayed by nps_check and set against PrusaSlicer (bench/corpus).
+  add_test(NAME RealModelsFetch COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/fetch_real_models
+    ${CMAKE_CURRENT_BINARY_DIR}/real_models)
+  set_tests_properties(RealModelsFetch PROPERTIES FIXTURES_SETUP real_models TIMEOUT 1200 LABELS corpus)
+  add_test(NAME CorpusMatrixSample COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench/corpus --sample
+    --models ${CMAKE_CURRENT_BINARY_DIR}/real_models ${NPS_PROGRAM_DIR})
+  set_tests_properties(CorpusMatrixSample PROPERTIES FIXTURES_REQUIRED real_models TIMEOUT 1200 LABELS corpus)
   if(NPS_REACHABILITY_CTEST)
     # One process per head: its tests share one slicing of the 55 parts (a cache per process),
     # which a process per test (gtest_discover_tests) would repeat for each.
