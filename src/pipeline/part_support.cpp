@@ -58,20 +58,20 @@ bool stands_above(const ExPolygon& piece, const SurfaceHeightField& surface, dou
 
 // Takes out of 'areas' (support of a layer with top 'z_mm') what stands on the surface: the
 // pieces inside 'zone' (its projection) that rest on 'below' (support deferred in the layer under
-// it) or stand wholly above 'surface'. Support under the surface stays: it stands on the bed or on
-// the part below the surface, printed long before the surface's shells.
+// it), whole, or that stand wholly above 'surface'. A piece resting on deferred support is taken
+// whole: a part of it left in its layer would stand beside the column that the head comes down
+// to print later. Support under the surface stays: it stands on the bed or on the part below
+// the surface, printed long before the surface's shells.
 ExPolygons take_standing(ExPolygons& areas, const ExPolygons& zone, const ExPolygons& below,
                          const SurfaceHeightField& surface, double z_mm) {
   if (areas.empty()) return {};
   ExPolygons inside = intersection_ex(areas, zone);
   if (inside.empty()) return {};
   ExPolygons taken;
-  if (!below.empty()) {
-    taken = intersection_ex(inside, below);
-    if (!taken.empty()) inside = diff_ex(inside, below);
+  for (ExPolygon& piece : inside) {
+    const bool on_deferred = !below.empty() && !intersection_ex({piece}, below).empty();
+    if (on_deferred || stands_above(piece, surface, z_mm)) taken.push_back(std::move(piece));
   }
-  for (ExPolygon& piece : inside)
-    if (stands_above(piece, surface, z_mm)) taken.push_back(std::move(piece));
   if (taken.empty()) return {};
   taken = union_ex(taken);
   areas = diff_ex(areas, taken);
@@ -138,20 +138,31 @@ void defer_support_on_surfaces(PartSupport& support, const TriangleMesh& mesh,
   }
 }
 
-void restore_support_of_rejected(PartSupport& support, const std::vector<NonplanarSurface>& surfaces) {
-  const auto rejected = [&](const DeferredSupport& d) {
+bool restore_support_off_kept(PartSupport& support, const std::vector<NonplanarSurface>& surfaces) {
+  bool restored = false;
+  for (DeferredSupport& d : support.deferred) {
     const auto s = std::find_if(surfaces.begin(), surfaces.end(), [&](const NonplanarSurface& x) { return x.id == d.surface_id; });
-    return s == surfaces.end() || s->verdict == SurfaceVerdict::Rejected;
-  };
-  for (const DeferredSupport& d : support.deferred) {
-    if (!rejected(d)) continue;
-    for (const auto& [index, moved] : d.layers) {
+    const bool rejected = s == surfaces.end() || s->verdict == SurfaceVerdict::Rejected;
+    if (!rejected && s->verdict != SurfaceVerdict::Clipped) continue;
+    for (auto& [index, moved] : d.layers) {
+      LayerSupport back;
+      back.body = rejected ? moved.body : diff_ex(moved.body, s->projection);
+      back.interface = rejected ? moved.interface : diff_ex(moved.interface, s->projection);
+      if (back.empty()) continue;
+      restored = true;
       LayerSupport& here = support.areas[static_cast<std::size_t>(index)];
-      here.body = union_ex(here.body, moved.body);
-      here.interface = union_ex(here.interface, moved.interface);
+      here.body = union_ex(here.body, back.body);
+      here.interface = union_ex(here.interface, back.interface);
+      moved.body = rejected ? ExPolygons{} : intersection_ex(moved.body, s->projection);
+      moved.interface = rejected ? ExPolygons{} : intersection_ex(moved.interface, s->projection);
     }
+    d.layers.erase(std::remove_if(d.layers.begin(), d.layers.end(), [](const auto& l) { return l.second.empty(); }),
+                   d.layers.end());
   }
-  support.deferred.erase(std::remove_if(support.deferred.begin(), support.deferred.end(), rejected), support.deferred.end());
+  support.deferred.erase(std::remove_if(support.deferred.begin(), support.deferred.end(),
+                                        [](const DeferredSupport& d) { return d.layers.empty(); }),
+                         support.deferred.end());
+  return restored;
 }
 
 std::vector<ExPolygons> slices_with_support(const std::vector<ExPolygons>& slices, const PartSupport& support) {

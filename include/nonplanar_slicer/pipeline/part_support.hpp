@@ -50,9 +50,11 @@ PartSupport plan_part_support(const PrintConfig& config, const TriangleMesh& mes
 void defer_support_on_surfaces(PartSupport& support, const TriangleMesh& mesh,
                                const std::vector<NonplanarSurface>& surfaces, const std::vector<Layer>& layers);
 
-// Gives the deferred support of every surface that ended up rejected back to its own layers:
-// the planar top it stands on is printed in layer order, so the support is too.
-void restore_support_of_rejected(PartSupport& support, const std::vector<NonplanarSurface>& surfaces);
+// Gives the deferred support of every surface that ended up rejected, and of a clipped one the
+// part outside its kept projection, back to its own layers: the planar top it stands on there is
+// printed in layer order, so the support is too. True when anything went back (the head's reach
+// must then be judged again with it in place).
+bool restore_support_off_kept(PartSupport& support, const std::vector<NonplanarSurface>& surfaces);
 
 // 'slices' with the support printed with each layer added: the material the reachability walk sees.
 std::vector<ExPolygons> slices_with_support(const std::vector<ExPolygons>& slices, const PartSupport& support);
