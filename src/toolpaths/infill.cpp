@@ -73,18 +73,48 @@ Polylines parallel_lines(const ExPolygons& area, double angle_deg, coord_t spaci
   return out;
 }
 
-// True when the straight link from 'a' to 'b' runs inside 'area' along its whole length.
-bool link_inside(const Point& a, const Point& b, const ExPolygons& area) {
-  const Polylines inside = intersection_pl({{a, b}}, area);
-  const double full = std::hypot(static_cast<double>(a.X - b.X), static_cast<double>(a.Y - b.Y));
-  double kept = 0.0;
-  for (const Polyline& piece : inside) kept += length_mm(piece, false) * kUnitsPerMm;
-  return kept >= full - 2.0;
-}
+// The pieces of an area, each with its bounding box. A link inside the area lies inside one
+// piece, so only the pieces whose box holds both its ends are clipped against: a support layer
+// of a busy part has thousands of pieces, and clipping every link against all of them took
+// minutes (assimp's spider with support).
+class AreaPieces {
+ public:
+  explicit AreaPieces(const ExPolygons& area) {
+    for (const ExPolygon& e : area) {
+      Box box{e.contour.empty() ? Point() : e.contour.front(), e.contour.empty() ? Point() : e.contour.front()};
+      for (const Point& p : e.contour) {
+        box.lo = Point(std::min(box.lo.X, p.X), std::min(box.lo.Y, p.Y));
+        box.hi = Point(std::max(box.hi.X, p.X), std::max(box.hi.Y, p.Y));
+      }
+      boxes_.push_back(box);
+      pieces_.push_back({e});
+    }
+  }
+
+  // True when the straight link from 'a' to 'b' runs inside the area along its whole length.
+  bool holds_link(const Point& a, const Point& b) const {
+    const double full = std::hypot(static_cast<double>(a.X - b.X), static_cast<double>(a.Y - b.Y));
+    for (std::size_t k = 0; k < pieces_.size(); ++k) {
+      if (!boxes_[k].holds(a) || !boxes_[k].holds(b)) continue;
+      double kept = 0.0;
+      for (const Polyline& piece : intersection_pl({{a, b}}, pieces_[k])) kept += length_mm(piece, false) * kUnitsPerMm;
+      if (kept >= full - 2.0) return true;
+    }
+    return false;
+  }
+
+ private:
+  struct Box {
+    Point lo, hi;
+    bool holds(const Point& p) const { return p.X >= lo.X && p.X <= hi.X && p.Y >= lo.Y && p.Y <= hi.Y; }
+  };
+  std::vector<Box> boxes_;
+  std::vector<ExPolygons> pieces_;
+};
 
 // Joins neighbouring lines into zig-zags: each next line runs the other way, and the short link
 // between the end of one and the start of the next is printed when it stays in the area.
-Polylines zig_zag(Polylines lines, const ExPolygons& area, coord_t spacing) {
+Polylines zig_zag(Polylines lines, const AreaPieces& area, coord_t spacing) {
   Polylines out;
   std::vector<bool> used(lines.size(), false);
   const double max_link = 1.5 * static_cast<double>(spacing);
@@ -102,7 +132,7 @@ Polylines zig_zag(Polylines lines, const ExPolygons& area, coord_t spacing) {
       const double d = std::hypot(static_cast<double>(from.X - to.X),
                                   static_cast<double>(from.Y - to.Y));
       if (d > max_link) continue;
-      if (!link_inside(from, to, area)) continue;
+      if (!area.holds_link(from, to)) continue;
       used[j] = true;
       chain.insert(chain.end(), next.begin(), next.end());
       forward = !forward;
@@ -120,7 +150,7 @@ double distance(const Point& a, const Point& b) {
 // chain, on to the nearest end of a piece not yet used, when that link is at most 'max_link'
 // long and runs inside 'area' (along the edge, where the pieces were cut). Fewer pieces are
 // fewer travels and retractions.
-Polylines chain_pieces(Polylines pieces, const ExPolygons& area, double max_link) {
+Polylines chain_pieces(Polylines pieces, const AreaPieces& area, double max_link) {
   Polylines chains;
   std::vector<bool> used(pieces.size(), false);
   for (std::size_t start = 0; start < pieces.size(); ++start) {
@@ -144,7 +174,7 @@ Polylines chain_pieces(Polylines pieces, const ExPolygons& area, double max_link
       if (best == pieces.size()) break;
       Polyline& next = pieces[best];
       if (reversed) std::reverse(next.begin(), next.end());
-      if (!link_inside(chain.back(), next.front(), area)) break;
+      if (!area.holds_link(chain.back(), next.front())) break;
       used[best] = true;
       chain.insert(chain.end(), next.begin(), next.end());
     }
@@ -166,7 +196,7 @@ FillPaths fill_area(const ExPolygons& area, const FillOptions& options) {
   switch (options.pattern) {
     case InfillPattern::Rectilinear:
       // Links run along the edge of 'inner', inside 'area'.
-      result.lines = zig_zag(parallel_lines(inner, options.angle_deg, spacing), area, spacing);
+      result.lines = zig_zag(parallel_lines(inner, options.angle_deg, spacing), AreaPieces(area), spacing);
       break;
     case InfillPattern::Grid: {
       // Two crossing directions each layer: each carries half the material.
@@ -191,7 +221,7 @@ FillPaths fill_area(const ExPolygons& area, const FillOptions& options) {
       const double max_link = std::min(1.5 * static_cast<double>(spacing), 5.0 * static_cast<double>(options.spacing));
       result.lines = options.pattern == InfillPattern::Gyroid
                          ? chain_pieces(gyroid_lines(inner, options.z_mm, lattice_density, options.spacing, options.angle_deg),
-                                        area, max_link)
+                                        AreaPieces(area), max_link)
                          : honeycomb_lines(inner, lattice_density, options.spacing, options.angle_deg);
       break;
     }
