@@ -55,6 +55,10 @@ find_package(Threads REQUIRED)
 find_package(fcl REQUIRED)
 find_package(octomap REQUIRED)
 find_package(urdfdom REQUIRED)
+# Orocos KDL and kdl_parser serve the arm cell (IK, forward kinematics, Jacobian). kdl_parser's
+# header is ROS-free; its pkg-config file names ROS packages, so the library is found by name.
+find_package(orocos_kdl REQUIRED)
+find_library(NPS_KDL_PARSER_LIBRARY kdl_parser REQUIRED)
 
 if(NPS_ROS)
   add_message_files(DIRECTORY msg FILES SurfaceReport.msg GcodeChunk.msg PrinterStatus.msg SlicePart.msg
@@ -77,7 +81,7 @@ add_custom_target(check_core_has_no_ros
 
 # The core: one static library per folder, so each stage builds and tests alone.
 # Folder and the core folders it depends on:
-set(NPS_MODULES geometry io config slicing toolpaths nonplanar collision gcode pipeline driver)
+set(NPS_MODULES geometry io config slicing toolpaths nonplanar collision gcode pipeline driver arm)
 set(NPS_DEPS_geometry "")
 set(NPS_DEPS_io geometry)
 set(NPS_DEPS_config "")
@@ -89,6 +93,8 @@ set(NPS_DEPS_gcode toolpaths config geometry)
 set(NPS_DEPS_pipeline geometry io config slicing toolpaths nonplanar collision gcode)
 # The driver (serial port, Marlin host protocol, chunked stream) needs none of the slicer.
 set(NPS_DEPS_driver "")
+# The arm cell (a serial arm's trajectory from G-code): the reader and the printed volume.
+set(NPS_DEPS_arm geometry gcode collision)
 foreach(module ${NPS_MODULES})
   file(GLOB MODULE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/*.cpp)
   add_library(nps_${module} STATIC ${MODULE_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/src/common/empty.cpp)
@@ -104,10 +110,15 @@ endforeach()
 # FCL (built with OctoMap support on Debian), OctoMap and urdfdom serve the head collision check.
 # Their imported targets carry their include directories.
 target_link_libraries(nps_collision PUBLIC fcl octomap octomath ${urdfdom_TARGETS})
+target_link_libraries(nps_arm PUBLIC ${orocos_kdl_LIBRARIES} ${NPS_KDL_PARSER_LIBRARY} ${urdfdom_TARGETS})
 # Where the pipeline finds urdf/ and config/ unless $NPS_SHARE_DIR says otherwise.
 target_compile_definitions(nps_pipeline PRIVATE NPS_PACKAGE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 add_library(nps_core INTERFACE)
 target_link_libraries(nps_core INTERFACE nps_pipeline)
+
+add_executable(nps_arm_trajectory tools/nps_arm_trajectory.cpp)
+target_link_libraries(nps_arm_trajectory PRIVATE nps_arm)
+set_target_properties(nps_arm_trajectory PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${NPS_PROGRAM_DIR})
 
 add_executable(nps_slice tools/nps_slice.cpp)
 target_link_libraries(nps_slice PRIVATE nps_core)
@@ -155,7 +166,7 @@ if(CATKIN_ENABLE_TESTING OR NOT DEFINED CATKIN_ENABLE_TESTING)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  foreach(folder geometry io slicing toolpaths nonplanar collision gcode config pipeline driver)
+  foreach(folder geometry io slicing toolpaths nonplanar collision gcode config pipeline driver arm)
     file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/${folder}/*.cpp)
     if(TEST_SOURCES)
       add_executable(test_${folder} ${TEST_SOURCES})
@@ -164,8 +175,12 @@ if(CATKIN_ENABLE_TESTING OR NOT DEFINED CATKIN_ENABLE_TESTING)
       target_compile_definitions(test_${folder} PRIVATE
         NPS_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}" NPS_CLI="$<TARGET_FILE:nps_slice>"
         NPS_VIRTUAL_PRINTER="$<TARGET_FILE:nps_virtual_printer>")
-      if(folder STREQUAL "pipeline")
+      if(folder STREQUAL "pipeline" OR folder STREQUAL "arm")
         add_dependencies(test_${folder} nps_slice)
+      endif()
+      if(folder STREQUAL "arm")
+        add_dependencies(test_${folder} nps_arm_trajectory)
+        target_compile_definitions(test_${folder} PRIVATE NPS_ARM_CLI="$<TARGET_FILE:nps_arm_trajectory>")
       endif()
       if(folder STREQUAL "driver")
         add_dependencies(test_${folder} nps_virtual_printer)
@@ -233,7 +248,7 @@ endif()
 # build needs nothing else.
 add_custom_target(nps_tests_and_fuzzers DEPENDS ${NPS_TEST_TARGETS} ${NPS_FUZZ_TARGETS})
 
-install(TARGETS nps_slice nps_make_models nps_virtual_printer nps_check_tool RUNTIME DESTINATION ${NPS_BIN_DESTINATION})
+install(TARGETS nps_slice nps_arm_trajectory nps_make_models nps_virtual_printer nps_check_tool RUNTIME DESTINATION ${NPS_BIN_DESTINATION})
 
 if(NPS_ROS)
 # What the nodes and launch files read at run time: from the install space they find it there

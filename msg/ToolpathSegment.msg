@@ -19,6 +19,11 @@ uint8 ROLE_INTERNAL_INFILL=4
 uint8 ROLE_SOLID_INFILL=5       # internal and bottom solid layers
 uint8 ROLE_TOP_SOLID_INFILL=6   # the visible top surface
 uint8 ROLE_SKIRT_BRIM=7
+uint8 ROLE_IRONING=8            # the nozzle smoothing a top surface again with little flow
+uint8 ROLE_BRIDGE_INFILL=9
+uint8 ROLE_OVERHANG_PERIMETER=10
+uint8 ROLE_SUPPORT_MATERIAL=11
+uint8 ROLE_SUPPORT_INTERFACE=12
 
 geometry_msgs/Pose end   # the tool tip after the move; the pose's z axis is the tool axis (from
                          # the tip up the nozzle): identity here, the 3-axis method keeps it vertical

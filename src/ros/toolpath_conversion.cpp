@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "nonplanar_slicer/common/text.hpp"
+#include "nonplanar_slicer/toolpaths/extrusion_path.hpp"
 
 namespace nonplanar_slicer {
 namespace {
@@ -65,16 +66,34 @@ geometry_msgs::Pose VerticalToolAt(const nps::Vec3& tip_mm) {
 
 }  // namespace
 
+uint8_t ToToolpathRole(nps::ExtrusionRole role) {
+  using nps::ExtrusionRole;
+  switch (role) {  // no default: a new role fails the build (-Wswitch) until it has a constant
+    case ExtrusionRole::ExternalPerimeter: return ToolpathSegment::ROLE_EXTERNAL_PERIMETER;
+    case ExtrusionRole::Perimeter: return ToolpathSegment::ROLE_PERIMETER;
+    case ExtrusionRole::GapFill: return ToolpathSegment::ROLE_GAP_FILL;
+    case ExtrusionRole::InternalInfill: return ToolpathSegment::ROLE_INTERNAL_INFILL;
+    case ExtrusionRole::SolidInfill:
+    case ExtrusionRole::BottomSolidInfill: return ToolpathSegment::ROLE_SOLID_INFILL;  // one ;TYPE: for both
+    case ExtrusionRole::TopSolidInfill: return ToolpathSegment::ROLE_TOP_SOLID_INFILL;
+    case ExtrusionRole::Skirt:
+    case ExtrusionRole::Brim: return ToolpathSegment::ROLE_SKIRT_BRIM;
+    case ExtrusionRole::Ironing: return ToolpathSegment::ROLE_IRONING;
+    case ExtrusionRole::BridgeInfill: return ToolpathSegment::ROLE_BRIDGE_INFILL;
+    case ExtrusionRole::OverhangPerimeter: return ToolpathSegment::ROLE_OVERHANG_PERIMETER;
+    case ExtrusionRole::SupportMaterial: return ToolpathSegment::ROLE_SUPPORT_MATERIAL;
+    case ExtrusionRole::SupportInterface: return ToolpathSegment::ROLE_SUPPORT_INTERFACE;
+  }
+  return ToolpathSegment::ROLE_NONE;
+}
+
 uint8_t ToToolpathRole(const std::string& gcode_type) {
-  static const std::map<std::string, uint8_t> kRoles = {
-      {"External perimeter", ToolpathSegment::ROLE_EXTERNAL_PERIMETER},
-      {"Perimeter", ToolpathSegment::ROLE_PERIMETER},
-      {"Gap fill", ToolpathSegment::ROLE_GAP_FILL},
-      {"Internal infill", ToolpathSegment::ROLE_INTERNAL_INFILL},
-      {"Solid infill", ToolpathSegment::ROLE_SOLID_INFILL},
-      {"Top solid infill", ToolpathSegment::ROLE_TOP_SOLID_INFILL},
-      {"Skirt/Brim", ToolpathSegment::ROLE_SKIRT_BRIM},
-  };
+  // Derived from the slicer's own role list and names, so the two cannot drift apart.
+  static const std::map<std::string, uint8_t> kRoles = [] {
+    std::map<std::string, uint8_t> roles;
+    for (const nps::ExtrusionRole role : nps::kExtrusionRoles) roles[nps::role_name(role)] = ToToolpathRole(role);
+    return roles;
+  }();
   const auto role = kRoles.find(gcode_type);
   return role == kRoles.end() ? static_cast<uint8_t>(ToolpathSegment::ROLE_NONE) : role->second;
 }

@@ -23,6 +23,11 @@ ROLES = {
     "Solid infill": ToolpathSegment.ROLE_SOLID_INFILL,
     "Top solid infill": ToolpathSegment.ROLE_TOP_SOLID_INFILL,
     "Skirt/Brim": ToolpathSegment.ROLE_SKIRT_BRIM,
+    "Ironing": ToolpathSegment.ROLE_IRONING,
+    "Bridge infill": ToolpathSegment.ROLE_BRIDGE_INFILL,
+    "Overhang perimeter": ToolpathSegment.ROLE_OVERHANG_PERIMETER,
+    "Support material": ToolpathSegment.ROLE_SUPPORT_MATERIAL,
+    "Support material interface": ToolpathSegment.ROLE_SUPPORT_INTERFACE,
 }
 
 

@@ -6,6 +6,7 @@
 
 #include "nonplanar_slicer/Toolpath.h"
 #include "nonplanar_slicer/gcode/gcode_reader.hpp"
+#include "nonplanar_slicer/toolpaths/extrusion_path.hpp"
 
 namespace nonplanar_slicer {
 
@@ -18,8 +19,10 @@ namespace nonplanar_slicer {
 Toolpath ToToolpath(const nps::ParsedGcode& parsed, const std::string& gcode_text, const std::string& frame_id,
                     double filament_diameter_mm);
 
-// The ToolpathSegment role of a G-code ;TYPE: name ("External perimeter", ...); ROLE_NONE for
-// names it does not know.
+// The ToolpathSegment role of a G-code ;TYPE: name ("External perimeter", ...), from the
+// slicer's role list (nps::kExtrusionRoles, nps::role_name); ROLE_NONE for names it does not know.
 uint8_t ToToolpathRole(const std::string& gcode_type);
+// The ToolpathSegment role of one of the slicer's roles.
+uint8_t ToToolpathRole(nps::ExtrusionRole role);
 
 }  // namespace nonplanar_slicer

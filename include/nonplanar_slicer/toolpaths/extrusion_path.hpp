@@ -26,6 +26,15 @@ enum class ExtrusionRole {
   SupportInterface,   // the dense top layers of the support, under the part
 };
 
+// Every role, in the enum's order: what tables keyed by role (a message's role map) derive from.
+constexpr ExtrusionRole kExtrusionRoles[] = {
+    ExtrusionRole::ExternalPerimeter, ExtrusionRole::Perimeter,        ExtrusionRole::GapFill,
+    ExtrusionRole::InternalInfill,    ExtrusionRole::SolidInfill,      ExtrusionRole::TopSolidInfill,
+    ExtrusionRole::BottomSolidInfill, ExtrusionRole::Skirt,            ExtrusionRole::Brim,
+    ExtrusionRole::Ironing,           ExtrusionRole::BridgeInfill,     ExtrusionRole::OverhangPerimeter,
+    ExtrusionRole::SupportMaterial,   ExtrusionRole::SupportInterface,
+};
+
 // The ;TYPE: comment PrusaSlicer's G-code viewer reads for 'role' ("External perimeter", ...).
 const char* role_name(ExtrusionRole role);
 
