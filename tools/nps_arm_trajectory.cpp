@@ -7,6 +7,7 @@
 #include <iostream>
 #include <string>
 
+#include "nonplanar_slicer/arm/arm_collision.hpp"
 #include "nonplanar_slicer/arm/arm_trajectory.hpp"
 #include "nonplanar_slicer/arm/arm_trajectory_csv.hpp"
 #include "nonplanar_slicer/common/error.hpp"
@@ -26,6 +27,7 @@ const char* kUsage =
     "                       (default 0.3 -0.1 0 0 0 0)\n"
     "  --base, --tip LINK   the chain's ends (default base_link, nozzle_tip)\n"
     "  --max-step-mm MM     tip samples along each move (default 1)\n"
+    "  --no-collision-check skip the check of the arm's links against the material printed before\n"
     "  -o FILE              the CSV: '# tip:', '# print_bed:', time_s,<joints>,extruder_mm\n";
 
 double ParseNumber(const char* text, const char* what) {
@@ -43,7 +45,7 @@ int main(int argc, char** argv) {
   std::string gcode_path, arm_path, output, base = "base_link", tip = "nozzle_tip";
   double bed[6] = {0.3, -0.1, 0.0, 0.0, 0.0, 0.0};
   nps::ArmCellOptions options;
-  bool quiet = false;
+  bool quiet = false, check_collisions = true;
   try {
     for (int i = 1; i < argc; ++i) {
       const std::string arg = argv[i];
@@ -57,6 +59,7 @@ int main(int argc, char** argv) {
       else if (arg == "--tip") tip = value("--tip");
       else if (arg == "--max-step-mm") options.max_step_mm = ParseNumber(value("--max-step-mm"), "--max-step-mm");
       else if (arg == "--quiet" || arg == "-q") quiet = true;
+      else if (arg == "--no-collision-check") check_collisions = false;
       else if (arg == "--bed-pose") {
         if (i + 6 >= argc) throw nps::InputError("--bed-pose needs six numbers: x y z (m) roll pitch yaw (rad)");
         for (double& v : bed) v = ParseNumber(argv[++i], "--bed-pose");
@@ -86,6 +89,8 @@ int main(int argc, char** argv) {
     const auto solved = std::chrono::steady_clock::now();
     nps::apply_time_law(arm, options, &trajectory);
     const auto timed = std::chrono::steady_clock::now();
+    if (check_collisions) nps::refuse_arm_collisions(gcode, trajectory, arm, options, nps::ArmCollisionOptions{});
+    const auto checked = std::chrono::steady_clock::now();
     auto seconds_between = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
     std::ofstream out(output);
     if (!out) throw nps::InputError("output '" + output + "': cannot be written");
@@ -96,8 +101,9 @@ int main(int argc, char** argv) {
       const double job_s = trajectory.samples.empty() ? 0.0 : trajectory.samples.back().time_s;
       std::printf("%s: %zu points, %.1f s of motion, lowest manipulability %.4f -> %s\n", arm.name().c_str(),
                   trajectory.samples.size(), job_s, trajectory.lowest_manipulability, output.c_str());
-      std::printf("wall time: read %.3f s, IK %.3f s, time law %.3f s\n", seconds_between(start, read),
-                  seconds_between(read, solved), seconds_between(solved, timed));
+      std::printf("wall time: read %.3f s, IK %.3f s, time law %.3f s, collision check %.3f s\n",
+                  seconds_between(start, read), seconds_between(read, solved), seconds_between(solved, timed),
+                  seconds_between(timed, checked));
     }
     return 0;
   } catch (const std::exception& e) {

@@ -42,6 +42,45 @@ KDL::JntArray ToKdl(const Eigen::VectorXd& q) {
   return out;
 }
 
+// The box, cylinder and sphere collision elements of 'link' in millimetres.
+std::vector<CollisionShape> CollisionShapesOf(const urdf::LinkConstSharedPtr& link, const std::string& source) {
+  std::vector<CollisionShape> shapes;
+  if (!link) return shapes;
+  for (const urdf::CollisionSharedPtr& collision : link->collision_array) {
+    if (!collision || !collision->geometry) continue;
+    CollisionShape shape;
+    const urdf::Pose& o = collision->origin;
+    double x, y, z, w;
+    o.rotation.getQuaternion(x, y, z, w);
+    shape.origin = Eigen::Translation3d(o.position.x * 1e3, o.position.y * 1e3, o.position.z * 1e3) *
+                   Eigen::Quaterniond(w, x, y, z);
+    switch (collision->geometry->type) {
+      case urdf::Geometry::BOX: {
+        const auto& box = static_cast<const urdf::Box&>(*collision->geometry);
+        shape.type = CollisionShape::Type::Box;
+        shape.box_size_mm = Vec3(box.dim.x, box.dim.y, box.dim.z) * 1e3;
+        break;
+      }
+      case urdf::Geometry::CYLINDER: {
+        const auto& cylinder = static_cast<const urdf::Cylinder&>(*collision->geometry);
+        shape.type = CollisionShape::Type::Cylinder;
+        shape.radius_mm = cylinder.radius * 1e3;
+        shape.length_mm = cylinder.length * 1e3;
+        break;
+      }
+      case urdf::Geometry::SPHERE:
+        shape.type = CollisionShape::Type::Sphere;
+        shape.radius_mm = static_cast<const urdf::Sphere&>(*collision->geometry).radius * 1e3;
+        break;
+      default:
+        throw InputError(source + ": link '" + link->name +
+                         "' has a mesh collision element; the arm's links take boxes, cylinders and spheres");
+    }
+    shapes.push_back(shape);
+  }
+  return shapes;
+}
+
 }  // namespace
 
 struct ArmModel::Kdl {
@@ -67,6 +106,7 @@ ArmModel::ArmModel(const std::string& urdf, const std::string& source, const std
   }
   for (const KDL::Segment& segment : kdl_->chain.segments) {
     chain_links_.push_back(segment.getName());
+    link_shapes_.push_back(CollisionShapesOf(model->getLink(segment.getName()), source));
     if (segment.getJoint().getType() == KDL::Joint::None) continue;
     const std::string& joint_name = segment.getJoint().getName();
     const urdf::JointConstSharedPtr joint = model->getJoint(joint_name);

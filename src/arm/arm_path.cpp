@@ -101,7 +101,9 @@ class PathSolver {
  public:
   PathSolver(const ArmModel& arm, const ArmCellOptions& options) : arm_(arm), options_(options) {}
 
-  Solution solve(const TipTarget& target, double turn_rad, const Eigen::VectorXd& seed) const {
+  // Solves from 'seed'; the step is measured from 'from' (the joints of the sample before).
+  Solution solve(const TipTarget& target, double turn_rad, const Eigen::VectorXd& seed,
+                 const Eigen::VectorXd& from) const {
     const Eigen::Isometry3d goal = options_.bed_pose * Eigen::Translation3d(target.tip_mm * 1e-3) *
                                    Eigen::AngleAxisd(turn_rad, Eigen::Vector3d::UnitZ());
     Solution s;
@@ -110,7 +112,7 @@ class PathSolver {
     if (!s.reached) return s;
     s.manipulability = arm_.manipulability(s.q);
     s.limit_clearance = LimitClearance(arm_, s.q);
-    const Eigen::VectorXd step = (s.q - seed).cwiseAbs();
+    const Eigen::VectorXd step = (s.q - from).cwiseAbs();
     s.largest_step_rad = step.maxCoeff(&s.step_joint);
     return s;
   }
@@ -135,7 +137,7 @@ class PathSolver {
   Solution first(const TipTarget& target) const {
     Solution best;
     for (int k = 0; k < 36; ++k) {
-      Solution s = solve(target, -kPi + k * kPi / 18.0, options_.home);
+      Solution s = solve(target, -kPi + k * kPi / 18.0, options_.home, options_.home);
       s.largest_step_rad = 0.0;  // nothing moved before the first point
       if (!s.reached || s.limit_clearance < 0.0) continue;
       if (!best.reached || better(s, best, options_.limit_margin_rad)) best = s;
@@ -148,14 +150,15 @@ class PathSolver {
     return best;
   }
 
-  // A later point: the turn of the sample before, else a small turn either way.
-  Solution next(const TipTarget& target, const Solution& previous) const {
-    const Solution same = solve(target, previous.turn_rad, previous.q);
+  // A later point: the turn of the sample before, else a small turn either way. 'seed': where
+  // the joints are expected (the last step once more saves the solver iterations).
+  Solution next(const TipTarget& target, const Solution& previous, const Eigen::VectorXd& seed) const {
+    const Solution same = solve(target, previous.turn_rad, seed, previous.q);
     if (comfortable(same)) return same;
     const double step = options_.tool_turn_step_deg * kPi / 180.0;
     Solution best = acceptable(same) ? same : Solution{};
     for (double turn : {previous.turn_rad - step, previous.turn_rad + step}) {
-      const Solution s = solve(target, turn, previous.q);
+      const Solution s = solve(target, turn, previous.q, previous.q);
       if (acceptable(s) && (!best.reached || better(s, best, options_.limit_margin_rad))) best = s;
     }
     if (best.reached) return best;
@@ -196,9 +199,16 @@ ArmTrajectory plan_arm_path(const ParsedGcode& gcode, const ArmModel& arm, const
   const PathSolver solver(arm, options);
   trajectory.samples.reserve(targets.size());
   Solution solution;
+  Eigen::VectorXd before;  // the joints two samples back
   trajectory.lowest_manipulability = 1e9;
   for (std::size_t i = 0; i < targets.size(); ++i) {
-    solution = i == 0 ? solver.first(targets[i]) : solver.next(targets[i], solution);
+    if (i == 0) {
+      solution = solver.first(targets[i]);
+    } else {
+      const Eigen::VectorXd seed = i >= 2 ? Eigen::VectorXd(2.0 * solution.q - before) : solution.q;
+      before = solution.q;
+      solution = solver.next(targets[i], solution, seed);
+    }
     ArmSample sample;
     sample.q = solution.q;
     sample.tip_mm = targets[i].tip_mm;

@@ -1,6 +1,7 @@
 // The arm trajectory as CSV: a two-line preamble of the frames, a header, a row per sample.
 #include "nonplanar_slicer/arm/arm_trajectory_csv.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -8,8 +9,10 @@ namespace nps {
 
 void write_arm_trajectory_csv(std::ostream& out, const ArmTrajectory& trajectory, const std::string& tip_link,
                               const Eigen::Isometry3d& bed_pose) {
-  // URDF's rpy: R = Rz(yaw) Ry(pitch) Rx(roll).
-  Eigen::Vector3d ypr = bed_pose.linear().eulerAngles(2, 1, 0);
+  // URDF's rpy: R = Rz(yaw) Ry(pitch) Rx(roll) (Eigen's eulerAngles picks other ranges).
+  const Eigen::Matrix3d& r = bed_pose.linear();
+  Eigen::Vector3d ypr(std::atan2(r(1, 0), r(0, 0)), std::asin(std::clamp(-r(2, 0), -1.0, 1.0)),
+                      std::atan2(r(2, 1), r(2, 2)));
   Eigen::Vector3d p = bed_pose.translation();
   // Rounding noise would print as "-0.000000".
   for (double* v : {&ypr(0), &ypr(1), &ypr(2), &p(0), &p(1), &p(2)}) {

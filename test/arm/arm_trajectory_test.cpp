@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "arm/ur5e_dh.hpp"
+#include "nonplanar_slicer/arm/arm_collision.hpp"
 #include "nonplanar_slicer/arm/arm_trajectory.hpp"
 #include "nonplanar_slicer/common/error.hpp"
 #include "nonplanar_slicer/gcode/gcode_reader.hpp"
@@ -169,6 +170,14 @@ TEST_P(ArmJobs, FilamentPerMillimetreIsTheGcodes) {
     ++checked;
   }
   EXPECT_GT(checked, 500u);
+}
+
+// A sliced part prints without the arm's links touching it (the hotend is the slicer's head
+// check's): the check does not refuse what the arm can print.
+TEST_P(ArmJobs, ArmLinksClearTheirOwnPrint) {
+  const ArmModel arm = ArmModel::from_file(kArmUrdf, "base_link", "nozzle_tip");
+  const auto hit = find_arm_collision(job().gcode, job().trajectory, arm, CellOptions(), ArmCollisionOptions{});
+  EXPECT_FALSE(hit.has_value()) << hit->link << " at G-code line " << hit->gcode_line;
 }
 
 INSTANTIATE_TEST_SUITE_P(SlicedModels, ArmJobs, ::testing::Values("quarter_sphere", "sincos_waves"));

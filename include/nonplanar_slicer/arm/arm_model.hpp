@@ -8,6 +8,8 @@
 
 #include <Eigen/Geometry>
 
+#include "nonplanar_slicer/collision/printer_model.hpp"
+
 namespace nps {
 
 struct ArmJoint {
@@ -38,6 +40,9 @@ class ArmModel {
   std::size_t dof() const { return joints_.size(); }
   // The names of the chain's links from the base to the tip, the link of each KDL segment.
   const std::vector<std::string>& chain_links() const { return chain_links_; }
+  // The collision shapes of each of chain_links() (mm, in the link's frame; boxes, cylinders
+  // and spheres).
+  const std::vector<std::vector<CollisionShape>>& link_shapes() const { return link_shapes_; }
 
   // The tip's pose in the base frame for joint values 'q'.
   Eigen::Isometry3d tip_pose(const Eigen::VectorXd& q) const;
@@ -58,6 +63,7 @@ class ArmModel {
   std::string name_, base_link_, tip_link_;
   std::vector<ArmJoint> joints_;
   std::vector<std::string> chain_links_;
+  std::vector<std::vector<CollisionShape>> link_shapes_;
   std::unique_ptr<Kdl> kdl_;
 };
 
