@@ -271,7 +271,7 @@ list(FILTER NPS_ROS_SOURCES EXCLUDE REGEX ".*_main\\.cpp$")
 add_library(nps_ros STATIC ${NPS_ROS_SOURCES})
 add_dependencies(nps_ros ${PROJECT_NAME}_generate_messages_cpp)
 target_compile_options(nps_ros PRIVATE -Wall -Wextra)
-target_link_libraries(nps_ros PUBLIC nps_core ${catkin_LIBRARIES} Threads::Threads)
+target_link_libraries(nps_ros PUBLIC nps_core nps_arm ${catkin_LIBRARIES} Threads::Threads)
 
 add_executable(slicer_node src/ros/slicer_node_main.cpp)
 target_link_libraries(slicer_node PRIVATE nps_ros)
@@ -294,8 +294,13 @@ add_executable(toolpath_to_trajectory src/ros/toolpath_to_trajectory_main.cpp)
 target_link_libraries(toolpath_to_trajectory PRIVATE nps_ros)
 set_target_properties(toolpath_to_trajectory PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${NPS_PROGRAM_DIR})
 install(TARGETS toolpath_to_trajectory RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# arm_trajectory: the arm cell bridge, ~toolpath -> the arm's and the extruder's JointTrajectory.
+add_executable(arm_trajectory src/ros/arm_trajectory_main.cpp)
+target_link_libraries(arm_trajectory PRIVATE nps_ros)
+set_target_properties(arm_trajectory PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${NPS_PROGRAM_DIR})
+install(TARGETS arm_trajectory RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 # What the rostests start.
-set(NPS_ROS_PROGRAMS slicer_node printer_driver_node stream_gcode toolpath_to_trajectory nps_slice
+set(NPS_ROS_PROGRAMS slicer_node printer_driver_node stream_gcode toolpath_to_trajectory arm_trajectory nps_slice
   nps_virtual_printer)
 # The rostests (test/ros/*.test: the node's, the driver's, the toolpath's, the bad-input corpus
 # and the load test): `catkin_make run_tests` in a workspace runs them; scripts/test calls rostest
