@@ -255,7 +255,7 @@ if(NPS_ROS)
 # (ros::package::getPath), never in the source tree.
 install(DIRECTORY config urdf launch models rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 # demo.launch starts it.
-install(PROGRAMS scripts/slice_once DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(PROGRAMS scripts/slice_once scripts/arm_follower DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 # scripts/setup, demo, demo_cli, test, test_sanitizers, check_layering and bench/ are the
 # developer's commands of a source checkout (they build, test and measure the tree they are in),
 # not programs of the installed package.

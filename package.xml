@@ -40,6 +40,9 @@
   <depend>urdfdom</depend>
   <depend>fcl</depend>
   <depend>octomap</depend>
+  <!-- the arm cell's IK and its URDF parser -->
+  <depend>orocos_kdl</depend>
+  <depend>kdl_parser</depend>
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
 </package>

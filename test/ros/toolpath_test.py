@@ -199,6 +199,18 @@ class ToolpathTest(unittest.TestCase):
             diameter_mm = yaml.safe_load(f)["filament_diameter_mm"]
         self.assertAlmostEqual(toolpath.filament_diameter, diameter_mm * 1e-3, delta=1e-12)
 
+    def test_ironing_keeps_its_role(self):
+        """Ironing was ROLE_NONE before the role map followed the slicer's role list."""
+        response = self.slice(SliceRequest(mesh_path=self.model, options_yaml=OPTIONS + "ironing: top\n",
+                                           return_toolpath=True, gcode_path="ironed.gcode", skip_markers=True))
+        self.assertTrue(response.success, response.message)
+        moves, _ = parse_gcode(response.gcode_path)
+        ironing_lines = {m["line"] for m in moves if m["type"] == "Ironing" and m["filament"] > 0}
+        self.assertGreater(len(ironing_lines), 10, "the job should iron its top")
+        for segment in response.toolpath.segments:
+            if segment.gcode_line in ironing_lines and segment.kind == ToolpathSegment.EXTRUDE:
+                self.assertEqual(segment.role, ToolpathSegment.ROLE_IRONING, "G-code line %d" % segment.gcode_line)
+
     def test_latched_topic_carries_the_last_job(self):
         response = self.slice(SliceRequest(mesh_path=self.model, options_yaml=OPTIONS, return_toolpath=True,
                                            gcode_path="latched.gcode", skip_markers=True))
