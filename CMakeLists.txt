@@ -56,8 +56,10 @@ find_package(fcl REQUIRED)
 find_package(octomap REQUIRED)
 find_package(urdfdom REQUIRED)
 # Orocos KDL and kdl_parser serve the arm cell (IK, forward kinematics, Jacobian). kdl_parser's
-# header is ROS-free; its pkg-config file names ROS packages, so the library is found by name.
+# header is ROS-free; its CMake config find_package()s urdf, which needs pluginlib (not in
+# Debian 12 with this package's dependencies), so the library is found by name.
 find_package(orocos_kdl REQUIRED)
+#catkin_lint: ignore UNCONFIGURED_BUILD_DEPEND
 find_library(NPS_KDL_PARSER_LIBRARY kdl_parser REQUIRED)
 
 if(NPS_ROS)
