@@ -144,6 +144,23 @@ TEST_P(ArmJobs, JointsHoldLimitsSpeedsAndAccelerations) {
   ASSERT_LE(previous_velocity.cwiseAbs().maxCoeff(), accel * 0.5 * previous_dt * (1 + 1e-6)) << "the stop at the end";
 }
 
+// The tool never runs faster than the G-code's feed, and runs at it on most of the path: the
+// arm is slower only where its joints need it.
+TEST_P(ArmJobs, TipKeepsToTheGcodesFeed) {
+  const auto& samples = job().trajectory.samples;
+  double path_mm = 0.0, at_feed_mm = 0.0;
+  for (std::size_t k = 1; k < samples.size(); ++k) {
+    const double length = (DhTipInBedMm(samples[k].q) - DhTipInBedMm(samples[k - 1].q)).norm();
+    if (length < 0.05) continue;  // retracts on the spot, and the tip error's scale
+    const double speed = length / (samples[k].time_s - samples[k - 1].time_s);
+    ASSERT_LE(speed, samples[k].feed_mm_s * 1.01) << "G-code line " << samples[k].gcode_line;
+    path_mm += length;
+    if (speed >= 0.99 * samples[k].feed_mm_s) at_feed_mm += length;
+  }
+  std::printf("[ feed  ] %.1f %% of %.0f mm of path at the G-code's feed\n", 100.0 * at_feed_mm / path_mm, path_mm);
+  EXPECT_GT(at_feed_mm, 0.5 * path_mm);
+}
+
 // On every extruding move of the G-code, the filament pushed per millimetre of the tip's real
 // path (the DH forward kinematics of the joints) is the G-code's within 1 %, and never outruns
 // the tip in between: it is keyed to the path, not to the clock.
