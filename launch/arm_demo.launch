@@ -13,9 +13,10 @@
   <arg name="speed" default="10" doc="playback speed, multiple of the trajectory's time"/>
   <arg name="bed_pose" default="[0.3, -0.1, 0.0, 0.0, 0.0, 0.0]" doc="print_bed in base_link: x y z (m) roll pitch yaw (rad)"/>
 
-  <!-- The slicer checks the nonplanar shells with a printhead model; the arm's hotend is an E3D-like one. -->
+  <!-- The slicer checks the nonplanar shells with the arm's tool swept about the nozzle axis. -->
   <node pkg="nonplanar_slicer" type="slicer_node" name="slicer_node" output="screen">
     <param name="profile" value="ultimaker2"/>
+    <param name="printhead_urdf" value="$(find nonplanar_slicer)/urdf/ur5e_extruder_head.urdf"/>
     <param name="publish_bed_frame" value="false"/>
   </node>
   <node if="$(arg slice)" pkg="nonplanar_slicer" type="slice_once" name="slice_once" args="$(arg mesh)" output="screen"/>
