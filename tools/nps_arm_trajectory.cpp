@@ -18,6 +18,7 @@ namespace {
 const char* kUsage =
     "usage: nps_arm_trajectory GCODE --arm URDF [--bed-pose x y z roll pitch yaw] -o OUT.csv\n"
     "                          [--base LINK] [--tip LINK] [--max-step-mm MM] [--quiet]\n"
+    "       nps_arm_trajectory GCODE --arm URDF [--bed-pose ...] --report\n"
     "\n"
     "Plans the job of GCODE for the arm of URDF: the nozzle tip follows every move, the IK is solved\n"
     "along the whole path (refused, naming the G-code line and point, where the arm cannot follow),\n"
@@ -28,6 +29,8 @@ const char* kUsage =
     "  --base, --tip LINK   the chain's ends (default base_link, nozzle_tip)\n"
     "  --max-step-mm MM     tip samples along each move (default 1)\n"
     "  --no-collision-check skip the check of the arm's links against the material printed before\n"
+    "  --report             no CSV: every stretch of the job the arm cannot follow (line, point, why),\n"
+    "                       the joints' ranges and margins; exit 0 only if it can follow it all\n"
     "  -o FILE              the CSV: '# tip:', '# print_bed:', time_s,<joints>,extruder_mm\n";
 
 double ParseNumber(const char* text, const char* what) {
@@ -39,13 +42,38 @@ double ParseNumber(const char* text, const char* what) {
   return value;
 }
 
+// Prints 'report' and returns the exit status: 0 when the arm can follow the whole job.
+int PrintReport(const nps::ArmReachabilityReport& report, const nps::ArmModel& arm, const nps::ArmCellOptions& options) {
+  std::printf("%s: %zu points, %s\n", arm.name().c_str(), report.points,
+              report.reachable() ? "the arm can follow the whole job" : "the arm cannot follow the whole job");
+  std::size_t listed = 0;
+  for (const nps::ArmUnreachable& stretch : report.unreachable) {
+    if (++listed > 20) {
+      std::printf("  ... and %zu more stretches\n", report.unreachable.size() - 20);
+      break;
+    }
+    std::printf("  lines %d-%d (%zu points): %s\n", stretch.first_line, stretch.last_line,
+                stretch.last_point - stretch.first_point + 1, stretch.reason.c_str());
+  }
+  if (report.q_min.size() == static_cast<int>(arm.dof())) {
+    for (std::size_t j = 0; j < arm.dof(); ++j) {
+      std::printf("  %-20s %8.3f .. %8.3f rad (limits %.3f .. %.3f)\n", arm.joints()[j].name.c_str(), report.q_min(j),
+                  report.q_max(j), arm.joints()[j].lower_rad, arm.joints()[j].upper_rad);
+    }
+    std::printf("  lowest manipulability %.4f (margin %.4f); closest to a limit: %s, %.3f rad\n",
+                report.lowest_manipulability, options.min_manipulability, report.closest_limit_joint.c_str(),
+                report.closest_limit_rad);
+  }
+  return report.reachable() ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string gcode_path, arm_path, output, base = "base_link", tip = "nozzle_tip";
   double bed[6] = {0.3, -0.1, 0.0, 0.0, 0.0, 0.0};
   nps::ArmCellOptions options;
-  bool quiet = false, check_collisions = true;
+  bool quiet = false, check_collisions = true, report = false;
   try {
     for (int i = 1; i < argc; ++i) {
       const std::string arg = argv[i];
@@ -60,6 +88,7 @@ int main(int argc, char** argv) {
       else if (arg == "--max-step-mm") options.max_step_mm = ParseNumber(value("--max-step-mm"), "--max-step-mm");
       else if (arg == "--quiet" || arg == "-q") quiet = true;
       else if (arg == "--no-collision-check") check_collisions = false;
+      else if (arg == "--report") report = true;
       else if (arg == "--bed-pose") {
         if (i + 6 >= argc) throw nps::InputError("--bed-pose needs six numbers: x y z (m) roll pitch yaw (rad)");
         for (double& v : bed) v = ParseNumber(argv[++i], "--bed-pose");
@@ -74,7 +103,7 @@ int main(int argc, char** argv) {
         throw nps::InputError("one G-code file only; '" + arg + "' is a second");
       }
     }
-    if (gcode_path.empty() || arm_path.empty() || output.empty()) {
+    if (gcode_path.empty() || arm_path.empty() || (output.empty() && !report)) {
       std::cerr << kUsage;
       return 2;
     }
@@ -84,6 +113,7 @@ int main(int argc, char** argv) {
     std::ifstream in(gcode_path);
     if (!in) throw nps::InputError("G-code '" + gcode_path + "': cannot be read");
     const nps::ParsedGcode gcode = nps::read_gcode(in, gcode_path);
+    if (report) return PrintReport(nps::report_arm_reachability(gcode, arm, options), arm, options);
     const auto read = std::chrono::steady_clock::now();
     nps::ArmTrajectory trajectory = nps::plan_arm_path(gcode, arm, options);
     const auto solved = std::chrono::steady_clock::now();

@@ -133,14 +133,19 @@ class PathSolver {
     return a_score > b_score;
   }
 
-  // The first point: the best turn of a full circle, solved from the home pose.
+  // The first point: the best turn of a full circle (every 10 deg), solved from the home pose.
+  // Every 60 deg first: a point none of those reach is taken as out of reach without the rest
+  // (a report of a job far out of reach would otherwise spend 36 failing solves a point).
   Solution first(const TipTarget& target) const {
     Solution best;
-    for (int k = 0; k < 36; ++k) {
-      Solution s = solve(target, -kPi + k * kPi / 18.0, options_.home, options_.home);
-      s.largest_step_rad = 0.0;  // nothing moved before the first point
-      if (!s.reached || s.limit_clearance < 0.0) continue;
-      if (!best.reached || better(s, best, options_.limit_margin_rad)) best = s;
+    for (int pass = 0; pass < 2 && (pass == 0 || best.reached); ++pass) {
+      for (int k = 0; k < 36; ++k) {
+        if ((pass == 0) != (k % 6 == 0)) continue;
+        Solution s = solve(target, -kPi + k * kPi / 18.0, options_.home, options_.home);
+        s.largest_step_rad = 0.0;  // nothing moved before the first point
+        if (!s.reached || s.limit_clearance < 0.0) continue;
+        if (!best.reached || better(s, best, options_.limit_margin_rad)) best = s;
+      }
     }
     if (!best.reached) Refuse(target, "the arm cannot reach it with the tool vertical at any turn of the tool (outside the workspace)");
     if (best.manipulability < options_.min_manipulability) {
@@ -185,7 +190,10 @@ class PathSolver {
 
 }  // namespace
 
-ArmTrajectory plan_arm_path(const ParsedGcode& gcode, const ArmModel& arm, const ArmCellOptions& options) {
+// The planning of plan_arm_path; with a 'report', a refused point is recorded instead of thrown
+// and the next point starts afresh from the home pose (the samples then have gaps).
+ArmTrajectory Plan(const ParsedGcode& gcode, const ArmModel& arm, const ArmCellOptions& options,
+                   ArmReachabilityReport* report) {
   if (static_cast<std::size_t>(options.home.size()) != arm.dof()) {
     throw InputError("arm trajectory: the home pose has " + std::to_string(options.home.size()) +
                      " joint values, the arm '" + arm.name() + "' has " + std::to_string(arm.dof()) + " joints");
@@ -201,13 +209,29 @@ ArmTrajectory plan_arm_path(const ParsedGcode& gcode, const ArmModel& arm, const
   Solution solution;
   Eigen::VectorXd before;  // the joints two samples back
   trajectory.lowest_manipulability = 1e9;
+  bool afresh = true;  // the first point, or the first after a refused one
   for (std::size_t i = 0; i < targets.size(); ++i) {
-    if (i == 0) {
-      solution = solver.first(targets[i]);
-    } else {
-      const Eigen::VectorXd seed = i >= 2 ? Eigen::VectorXd(2.0 * solution.q - before) : solution.q;
-      before = solution.q;
-      solution = solver.next(targets[i], solution, seed);
+    try {
+      if (afresh) {
+        solution = solver.first(targets[i]);
+        before = solution.q;
+      } else {
+        const Eigen::VectorXd seed = Eigen::VectorXd(2.0 * solution.q - before);
+        before = solution.q;
+        solution = solver.next(targets[i], solution, seed);
+      }
+      afresh = false;
+    } catch (const InputError& e) {
+      if (!report) throw;
+      afresh = true;
+      auto& stretches = report->unreachable;
+      if (!stretches.empty() && stretches.back().last_point == i - 1) {
+        stretches.back().last_point = i;
+        stretches.back().last_line = targets[i].gcode_line;
+      } else {
+        stretches.push_back({targets[i].gcode_line, targets[i].gcode_line, i, i, targets[i].tip_mm, e.what()});
+      }
+      continue;
     }
     ArmSample sample;
     sample.q = solution.q;
@@ -221,6 +245,34 @@ ArmTrajectory plan_arm_path(const ParsedGcode& gcode, const ArmModel& arm, const
     trajectory.samples.push_back(std::move(sample));
   }
   return trajectory;
+}
+
+ArmTrajectory plan_arm_path(const ParsedGcode& gcode, const ArmModel& arm, const ArmCellOptions& options) {
+  return Plan(gcode, arm, options, nullptr);
+}
+
+ArmReachabilityReport report_arm_reachability(const ParsedGcode& gcode, const ArmModel& arm,
+                                              const ArmCellOptions& options) {
+  ArmReachabilityReport report;
+  const ArmTrajectory trajectory = Plan(gcode, arm, options, &report);
+  report.points = trajectory.samples.size();
+  for (const ArmUnreachable& stretch : report.unreachable) report.points += stretch.last_point - stretch.first_point + 1;
+  report.lowest_manipulability = trajectory.lowest_manipulability;
+  report.closest_limit_rad = 1e9;
+  if (trajectory.samples.empty()) return report;
+  report.q_min = report.q_max = trajectory.samples.front().q;
+  for (const ArmSample& sample : trajectory.samples) {
+    report.q_min = report.q_min.cwiseMin(sample.q);
+    report.q_max = report.q_max.cwiseMax(sample.q);
+  }
+  for (std::size_t j = 0; j < arm.dof(); ++j) {
+    const double clearance = std::min(report.q_min(j) - arm.joints()[j].lower_rad, arm.joints()[j].upper_rad - report.q_max(j));
+    if (clearance < report.closest_limit_rad) {
+      report.closest_limit_rad = clearance;
+      report.closest_limit_joint = arm.joints()[j].name;
+    }
+  }
+  return report;
 }
 
 Eigen::Isometry3d bed_pose_from_xyz_rpy(const double xyz_rpy[6]) {

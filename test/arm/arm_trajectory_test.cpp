@@ -252,6 +252,32 @@ TEST(ArmRefusal, PathAcrossTheShoulderSingularityIsRefused) {
   }
 }
 
+// The report of a whole job goes on past the first refusal: a stretch out of reach (lines 6
+// and 7 go out to 1.2 m and back), line 8 in reach again, then lines 9 and 10 out to 1 m and back.
+TEST(ArmReport, ListsEveryStretchOutOfReachAndGoesOn) {
+  const ArmModel arm = ArmModel::from_file(kArmUrdf, "base_link", "nozzle_tip");
+  const std::string gcode = GcodeLeavingTheWorkspace() + "G1 X110 Y110 F6000\nG1 X120 Y110 E0.5 F1200\n" +
+                            "G1 X120 Y1100 F6000\nG1 X120 Y110\n";
+  const ArmReachabilityReport report = report_arm_reachability(read_gcode_text(gcode), arm, CellOptions());
+  ASSERT_FALSE(report.reachable());
+  bool first_out = false, second_out = false;
+  for (const ArmUnreachable& stretch : report.unreachable) {
+    const bool first = stretch.first_line >= 6 && stretch.last_line <= 7;
+    const bool second = stretch.first_line >= 9 && stretch.last_line <= 10;
+    EXPECT_TRUE(first || second) << "lines " << stretch.first_line << "-" << stretch.last_line << ": "
+                                 << stretch.reason;
+    first_out |= first;
+    second_out |= second;
+  }
+  EXPECT_TRUE(first_out && second_out);
+  EXPECT_EQ(report.unreachable.front().first_line, 6);
+  EXPECT_GT(report.lowest_manipulability, CellOptions().min_manipulability);
+  const ArmReachabilityReport clean =
+      report_arm_reachability(read_gcode_text("G90\nM83\nG1 X100 Y100 Z0.3 F3000\nG1 X110 Y100 E0.5\n"), arm, CellOptions());
+  EXPECT_TRUE(clean.reachable());
+  EXPECT_GT(clean.closest_limit_rad, 0.0);
+}
+
 // The CLI writes the frames, the header and one row per point, and exits 1 on a refusal.
 TEST(ArmCli, WritesCsvWithFramesHeaderAndRows) {
   testing::TempFolder folder;

@@ -32,8 +32,10 @@ struct ArmCellOptions {
   // The URDF has no acceleration limit: the same one for every joint (UR's default for joint
   // moves is 1.4 rad/s^2; the data sheet allows far more).
   double max_joint_acceleration_rad_s2 = 2.0;
-  // Where the IK starts at the first point (elbow up, wrist over the bed; size = the arm's dof).
-  Eigen::VectorXd home = (Eigen::VectorXd(6) << 0.0, -1.9, 1.9, -1.57, -1.57, 0.0).finished();
+  // Where the IK starts at the first point (size = the arm's dof): the arm turned towards +x
+  // (a UR's links point along -x at 0), elbow up, the tool down. The solver stays near it, so
+  // a home facing away from the bed finds no solution for points it could reach.
+  Eigen::VectorXd home = (Eigen::VectorXd(6) << 3.1416, -1.9, 1.9, -1.57, -1.57, 0.0).finished();
 };
 
 // One point of the trajectory: where the joints are, where the tip is and how much filament
@@ -60,6 +62,32 @@ struct ArmTrajectory {
 // point the arm cannot reach, reaches only outside its joint limits, too near a singularity, or
 // only with a joint jump; the message names the G-code line, the point (bed frame, mm) and why.
 ArmTrajectory plan_arm_path(const ParsedGcode& gcode, const ArmModel& arm, const ArmCellOptions& options);
+
+// A stretch of consecutive samples the arm cannot follow, and why (the first one's reason).
+struct ArmUnreachable {
+  int first_line = 0, last_line = 0;      // G-code lines
+  std::size_t first_point = 0, last_point = 0;  // sample indices
+  Vec3 first_tip_mm = Vec3::Zero();       // print_bed frame
+  std::string reason;                     // plan_arm_path's refusal there
+};
+
+// What the arm makes of a whole job: every stretch it cannot follow (empty: it can follow it
+// all), and over what it can follow, the lowest manipulability, each joint's range and the
+// joint that comes closest to its limits.
+struct ArmReachabilityReport {
+  std::vector<ArmUnreachable> unreachable;
+  std::size_t points = 0;
+  double lowest_manipulability = 0.0;
+  Eigen::VectorXd q_min, q_max;  // rad, per joint
+  double closest_limit_rad = 0.0;
+  std::string closest_limit_joint;
+  bool reachable() const { return unreachable.empty(); }
+};
+
+// Plans like plan_arm_path but goes on past a refused point (the next point starts afresh from
+// the home pose) and reports every stretch it had to refuse.
+ArmReachabilityReport report_arm_reachability(const ParsedGcode& gcode, const ArmModel& arm,
+                                              const ArmCellOptions& options);
 
 // Times 'trajectory': each step at most at its G-code feed, slower where a joint's velocity
 // limit or the acceleration limit needs it; starts and ends at rest. The filament of every
