@@ -191,8 +191,16 @@ if(CATKIN_ENABLE_TESTING OR NOT DEFINED CATKIN_ENABLE_TESTING)
         add_dependencies(test_${folder} nps_virtual_printer)
         target_link_libraries(test_${folder} PRIVATE nps_marlin_model util)
       endif()
-      gtest_discover_tests(test_${folder} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-        DISCOVERY_TIMEOUT 60)
+      if(folder STREQUAL "arm")
+        # The arm's jobs share one slicing of each model within a process: one process for them
+        # (ArmJobs, which the sanitizer build leaves out as slow) and one for the rest.
+        add_test(NAME ArmJobs COMMAND test_arm --gtest_filter=SlicedModels/* WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+        add_test(NAME ArmCell COMMAND test_arm --gtest_filter=-SlicedModels/* WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+        set_tests_properties(ArmJobs ArmCell PROPERTIES TIMEOUT 900)
+      else()
+        gtest_discover_tests(test_${folder} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+          DISCOVERY_TIMEOUT 60)
+      endif()
     endif()
   endforeach()
 endif()
@@ -202,6 +210,7 @@ endif()
 # which judge the slicer's clearance against the brute force (issue 11); they join ctest (label
 # 'reachability') unless -DNPS_REACHABILITY_CTEST=OFF.
 option(NPS_REACHABILITY_CTEST "Run the reachability property tests (test_reachability) in ctest" ON)
+option(NPS_CORPUS_CTEST "Run the combination matrix's sample on the real models (bench/corpus --sample) in ctest" ON)
 if(CATKIN_ENABLE_TESTING OR NOT DEFINED CATKIN_ENABLE_TESTING)
   add_library(nps_sliced_part STATIC ${CMAKE_CURRENT_SOURCE_DIR}/test/reachability/sliced_part.cpp)
   target_include_directories(nps_sliced_part PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/test)
@@ -223,6 +232,7 @@ if(CATKIN_ENABLE_TESTING OR NOT DEFINED CATKIN_ENABLE_TESTING)
   add_executable(test_reachability ${CMAKE_CURRENT_SOURCE_DIR}/test/reachability/reachability_property_test.cpp)
   target_link_libraries(test_reachability PRIVATE nps_sliced_part TBB::tbb GTest::gtest_main)
   list(APPEND NPS_TEST_TARGETS test_reachability)
+  if(NPS_CORPUS_CTEST)
   # The combination matrix's fixed sample on real models (issue 22): the corpus is prepared from
   # Debian's packages by scripts/fetch_real_models (a fixture, cached in the build tree), every
   # cell is sliced by nps_slice, replayed by nps_check and set against PrusaSlicer (bench/corpus).
@@ -232,6 +242,7 @@ if(CATKIN_ENABLE_TESTING OR NOT DEFINED CATKIN_ENABLE_TESTING)
   add_test(NAME CorpusMatrixSample COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench/corpus --sample
     --models ${CMAKE_CURRENT_BINARY_DIR}/real_models ${NPS_PROGRAM_DIR})
   set_tests_properties(CorpusMatrixSample PROPERTIES FIXTURES_REQUIRED real_models TIMEOUT 1200 LABELS corpus)
+  endif()
   if(NPS_REACHABILITY_CTEST)
     # One process per head: its tests share one slicing of the 55 parts (a cache per process),
     # which a process per test (gtest_discover_tests) would repeat for each.
