@@ -1,6 +1,7 @@
 // Reads the checker's options out of a PrintConfig, so tests and the CLI judge what the slicer was asked to do.
 #include "checker/check_options.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -32,7 +33,10 @@ CheckOptions options_from(const PrintConfig& config, const std::string& package_
   o.cone.angle_deg = config.printhead_cone_angle_deg;
   o.cone.height_mm = config.printhead_cone_height_mm;
   o.cone.tip_clearance_mm = config.collision_tip_clearance_mm;
-  o.cone.tip_radius_mm = 2.0 * config.nozzle_diameter_mm;
+  // The tip zone (README "tip zone"): twice the nozzle diameter, and for a cone flatter than
+  // that, out to where the cone reaches the clearance height.
+  o.cone.tip_radius_mm = std::max(2.0 * config.nozzle_diameter_mm,
+                                  config.collision_tip_clearance_mm / std::tan(config.printhead_cone_angle_deg * M_PI / 180.0));
   o.layers.first_layer_height_mm = config.first_layer_height_mm;
   o.layers.layer_height_mm = config.layer_height_mm;
   o.surfaces.max_angle_deg = config.nonplanar_max_angle_deg;
