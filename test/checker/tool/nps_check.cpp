@@ -27,8 +27,9 @@ const char* kUsage =
     "         a link of the profile's printhead_urdf) and the candidate surfaces\n"
     "       nps_check replay GCODE [--profile NAME|FILE] [--set key=value ...] [--violations N]\n"
     "         replays GCODE alone (any slicer's) and prints one line 'order_violations=.. deepest_mm=..\n"
-    "         walls_on_air_pct=.. wall_samples=.. extruded_mm3=.. support_mm3=..': moves through material\n"
-    "         printed before them under the profile's head, wall length with nothing under it, volume;\n"
+    "         walls_on_air_pct=.. wall_samples=.. extruded_mm3=.. part_mm3=.. support_mm3=..': moves through\n"
+    "         material printed before them under the profile's head, wall length with nothing under it, all\n"
+    "         filament, that of the part alone (no skirt, brim or support), the support beads' volume;\n"
     "         then up to N violations (default 3)\n"
     "       nps_check parts OUT_DIR [COUNT]\n"
     "         writes generated parts seed 1..COUNT (default 50) and the hand-made cases as binary STL\n";
@@ -123,14 +124,21 @@ int replay(const std::vector<std::string>& args) {
   const nps::check::BeadSupportReport beads =
       nps::check::check_bead_support(moves, nps::check::frame_for(moves, nps::Vec2::Zero(), nps::Vec2::Zero(), o.cell_mm), o);
   // Only moves after a ;TYPE: count: a start G-code's prime line is no part of the print.
-  double filament_mm = 0.0;
-  for (const nps::check::Move& m : moves.moves)
-    if (m.extrusion && m.role >= 0) filament_mm += m.filament_mm;
+  // The part alone leaves out the skirt and brim and the support, which slicers lay differently.
+  double filament_mm = 0.0, part_filament_mm = 0.0;
+  for (const nps::check::Move& m : moves.moves) {
+    if (!m.extrusion || m.role < 0) continue;
+    filament_mm += m.filament_mm;
+    const std::string& role = moves.roles[static_cast<std::size_t>(m.role)];
+    if (role != "Skirt/Brim" && role != "Skirt" && role.rfind("Support material", 0) != 0) part_filament_mm += m.filament_mm;
+  }
   const double area = 0.25 * M_PI * config.filament_diameter_mm * config.filament_diameter_mm;
-  std::printf("order_violations=%zu deepest_mm=%.3f walls_on_air_pct=%.3f wall_samples=%zu extruded_mm3=%.1f support_mm3=%.1f\n",
-              order.violations.size(), order.deepest_mm,
-              beads.wall_samples > 0 ? 100.0 * beads.wall_samples_on_air / beads.wall_samples : 0.0, beads.wall_samples,
-              filament_mm * area, beads.support_mm3);
+  std::printf(
+      "order_violations=%zu deepest_mm=%.3f walls_on_air_pct=%.3f wall_samples=%zu extruded_mm3=%.1f part_mm3=%.1f "
+      "support_mm3=%.1f\n",
+      order.violations.size(), order.deepest_mm,
+      beads.wall_samples > 0 ? 100.0 * beads.wall_samples_on_air / beads.wall_samples : 0.0, beads.wall_samples,
+      filament_mm * area, part_filament_mm * area, beads.support_mm3);
   for (std::size_t k = 0; k < order.violations.size() && k < shown; ++k)
     std::printf("  %s\n", order.violations[k].describe().c_str());
   return 0;
