@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "nonplanar_slicer/gcode/gcode_reader.hpp"
+#include "checker/print_order.hpp"
 #include "nonplanar_slicer/collision/printer_model.hpp"
 #include "nonplanar_slicer/pipeline/part_arrangement.hpp"
 #include "support/input_error_expectation.hpp"
@@ -39,6 +40,8 @@ ParsedGcode print(std::vector<JobPart> parts, const PrintConfig& config) {
   const testing::TempFolder folder;
   const std::string path = folder.file("sequential.gcode");
   slice_parts(std::move(parts), config, slicer, path);
+  const check::PrintOrderReport order = check::check_print_order_of_file(path, config);
+  EXPECT_TRUE(order.holds()) << "print order: " << order.summary();
   std::ifstream in(path);
   return read_gcode(in, path);
 }

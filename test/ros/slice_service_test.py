@@ -74,6 +74,13 @@ class SliceServiceTest(unittest.TestCase):
     def call(self, **fields):
         return self.slice(SliceRequest(**fields))
 
+    def assert_print_order(self, gcode_path, *options):
+        """The independent checker's replay: no move passes through material printed before it."""
+        checker = roslib.packages.find_node(PKG, "nps_check")[0]
+        out = subprocess.run([checker, "replay", gcode_path, "--profile", "ultimaker2"] + list(options),
+                             check=True, capture_output=True, text=True).stdout
+        self.assertTrue(out.startswith("order_violations=0 "), "print order of %s: %s" % (gcode_path, out))
+
     def assert_refused(self, response, *words):
         self.assertFalse(response.success, "expected a refusal, got success: %s" % response.message)
         for word in words:
@@ -97,6 +104,7 @@ class SliceServiceTest(unittest.TestCase):
                        check=True, stdout=subprocess.DEVNULL)
         self.assertTrue(filecmp.cmp(response.gcode_path, cli_out, shallow=False),
                         "the service's G-code %s differs from nps_slice's %s" % (response.gcode_path, cli_out))
+        self.assert_print_order(response.gcode_path)
 
     def test_surfaces_are_reported_in_si_units(self):
         # The bundled quarter sphere (80 x 40 x 40 mm) has one shallow cap on its top.
@@ -124,6 +132,7 @@ class SliceServiceTest(unittest.TestCase):
         from_file = self.call(mesh_path=self.cube, gcode_path="from_file.gcode")
         self.assertTrue(from_file.success, from_file.message)
         self.assertEqual(from_msg.layer_count, from_file.layer_count)
+        self.assert_print_order(from_msg.gcode_path)
         self.assertTrue(filecmp.cmp(from_msg.gcode_path, from_file.gcode_path, shallow=False),
                         "a 0.02 m cube as shape_msgs/Mesh should slice like the 20 mm cube STL")
         broken = Mesh(vertices=mesh.vertices, triangles=[MeshTriangle(vertex_indices=[0, 1, 99])])
