@@ -44,7 +44,9 @@ double highest_under_bead(const SurfaceHeightField& surface, const Vec3& p, doub
 constexpr std::size_t kCornerSamples = 64;
 
 // True when every corner of 'piece' (sampled) lies over a point of 'surface' below 'z_mm': the
-// piece stands above the surface, on it or on support standing on it.
+// piece stands above the surface, on it or on support standing on it. (A corner just beyond the
+// surface's edge takes the edge's height: 'z_mm' is the layer's top plus the z gap and a layer,
+// the least that part material standing above the support would need.)
 bool stands_above(const ExPolygon& piece, const SurfaceHeightField& surface, double z_mm) {
   const auto above = [&](const Polygon& loop) {
     const std::size_t step = std::max<std::size_t>(1, loop.size() / kCornerSamples);
@@ -114,7 +116,8 @@ PartSupport plan_part_support(const PrintConfig& c, const TriangleMesh& mesh, co
 }
 
 void defer_support_on_surfaces(PartSupport& support, const TriangleMesh& mesh,
-                               const std::vector<NonplanarSurface>& surfaces, const std::vector<Layer>& layers) {
+                               const std::vector<NonplanarSurface>& surfaces, const std::vector<Layer>& layers,
+                               const PrintConfig& c) {
   if (std::none_of(support.areas.begin(), support.areas.end(), has_support)) return;
   for (const NonplanarSurface& s : surfaces) {
     if (s.verdict == SurfaceVerdict::Rejected || s.found_projection.empty()) continue;
@@ -127,7 +130,8 @@ void defer_support_on_surfaces(PartSupport& support, const TriangleMesh& mesh,
     ExPolygons below;  // the support deferred in the layer below: what stands on it waits too
     for (int i = 0; i <= deferred.home_layer && i < static_cast<int>(support.areas.size()); ++i) {
       LayerSupport& here = support.areas[static_cast<std::size_t>(i)];
-      const double top = layers[static_cast<std::size_t>(i)].top_z_mm;
+      // Part material over a support corner stands at least the z gap and a layer above its top.
+      const double top = layers[static_cast<std::size_t>(i)].top_z_mm + c.support_z_distance_mm + c.layer_height_mm;
       LayerSupport moved;
       moved.body = take_standing(here.body, s.found_projection, below, surface, top);
       moved.interface = take_standing(here.interface, s.found_projection, below, surface, top);
@@ -138,23 +142,23 @@ void defer_support_on_surfaces(PartSupport& support, const TriangleMesh& mesh,
   }
 }
 
-bool restore_support_off_kept(PartSupport& support, const std::vector<NonplanarSurface>& surfaces) {
-  bool restored = false;
+void restore_support_of_rejected(PartSupport& support, const std::vector<NonplanarSurface>& surfaces,
+                                 double reach_mm) {
   for (DeferredSupport& d : support.deferred) {
     const auto s = std::find_if(surfaces.begin(), surfaces.end(), [&](const NonplanarSurface& x) { return x.id == d.surface_id; });
     const bool rejected = s == surfaces.end() || s->verdict == SurfaceVerdict::Rejected;
     if (!rejected && s->verdict != SurfaceVerdict::Clipped) continue;
+    const ExPolygons near_kept = rejected ? ExPolygons{} : offset_ex(s->projection, scaled(reach_mm));
     for (auto& [index, moved] : d.layers) {
       LayerSupport back;
-      back.body = rejected ? moved.body : diff_ex(moved.body, s->projection);
-      back.interface = rejected ? moved.interface : diff_ex(moved.interface, s->projection);
+      back.body = rejected ? moved.body : diff_ex(moved.body, near_kept);
+      back.interface = rejected ? moved.interface : diff_ex(moved.interface, near_kept);
       if (back.empty()) continue;
-      restored = true;
       LayerSupport& here = support.areas[static_cast<std::size_t>(index)];
       here.body = union_ex(here.body, back.body);
       here.interface = union_ex(here.interface, back.interface);
-      moved.body = rejected ? ExPolygons{} : intersection_ex(moved.body, s->projection);
-      moved.interface = rejected ? ExPolygons{} : intersection_ex(moved.interface, s->projection);
+      moved.body = rejected ? ExPolygons{} : intersection_ex(moved.body, near_kept);
+      moved.interface = rejected ? ExPolygons{} : intersection_ex(moved.interface, near_kept);
     }
     d.layers.erase(std::remove_if(d.layers.begin(), d.layers.end(), [](const auto& l) { return l.second.empty(); }),
                    d.layers.end());
@@ -162,7 +166,6 @@ bool restore_support_off_kept(PartSupport& support, const std::vector<NonplanarS
   support.deferred.erase(std::remove_if(support.deferred.begin(), support.deferred.end(),
                                         [](const DeferredSupport& d) { return d.layers.empty(); }),
                          support.deferred.end());
-  return restored;
 }
 
 std::vector<ExPolygons> slices_with_support(const std::vector<ExPolygons>& slices, const PartSupport& support) {

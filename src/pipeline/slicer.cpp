@@ -32,10 +32,6 @@
 namespace nps {
 namespace {
 
-// Walks of the head's reach again after deferred support went back to its layers: each can cut
-// more of a surface and send more support back; two settle the parts seen (bench/corpus).
-constexpr int kSupportRewalks = 2;
-
 Placement placement_of(const PrintConfig& config) {
   Placement p;
   p.scale = config.scale;
@@ -109,7 +105,7 @@ RoomPlan plan_nonplanar(const PrintConfig& c, const TriangleMesh& mesh, const He
   find.min_area_mm2 = c.nonplanar_min_area_mm2;
   find.resolution_mm = c.resolution_mm;
   result.surfaces = find_candidate_surfaces(mesh, find);
-  defer_support_on_surfaces(support, mesh, result.surfaces, result.layers);
+  defer_support_on_surfaces(support, mesh, result.surfaces, result.layers, c);
   // The check only rejects or clips candidates, so the layers their stacks may take now are all
   // that making room can change after it.
   std::vector<char> untouched(result.layers.size(), 1);
@@ -125,14 +121,6 @@ RoomPlan plan_nonplanar(const PrintConfig& c, const TriangleMesh& mesh, const He
     options.min_area_mm2 = c.nonplanar_min_area_mm2;
     reach = check_reachability(mesh, result.layers, slices_with_support(result.slices, support), result.surfaces,
                                *head, options, [&] { alongside(untouched); });
-    // Support deferred over what the walk cut away stands on planar tops printed in layer order:
-    // back in its layers, it is material the shells must clear, and the walk judges them again.
-    for (int pass = 0; pass < kSupportRewalks && restore_support_off_kept(support, result.surfaces); ++pass) {
-      ReachabilityResult again = check_reachability(mesh, result.layers, slices_with_support(result.slices, support),
-                                                    result.surfaces, *head, options, {});
-      reach.shell_holes.insert(reach.shell_holes.end(), again.shell_holes.begin(), again.shell_holes.end());
-      reach.passes += again.passes;
-    }
     result.reachability_passes = reach.passes;
   } else {
     alongside(untouched);
@@ -151,7 +139,7 @@ RoomPlan plan_nonplanar(const PrintConfig& c, const TriangleMesh& mesh, const He
     result.notes.push_back(only_flat ? "nonplanar: the part's upward surfaces are flat, which planar layers print exactly"
                                      : "nonplanar: every candidate surface was rejected (see the report); sliced planar");
   }
-  restore_support_off_kept(support, result.surfaces);
+  restore_support_of_rejected(support, result.surfaces, head ? head->reach_cells() * head->cell_mm() : 0.0);
   RoomPlan room = make_room(mesh, result.layers, result.slices, result.surfaces, c.top_solid_layers, c.layer_height_mm,
                             c.resolution_mm);
   // A lower shell the head cannot print where the top shell above it can: left out there.

@@ -40,21 +40,26 @@ PartSupport plan_part_support(const PrintConfig& config, const TriangleMesh& mes
 
 // Moves the support that stands on a nonplanar surface of 'surfaces' (not rejected) into
 // 'support.deferred': at or below the surface's home layer, inside its found projection, and
-// wholly above the surface (every corner of the support piece lies over a point of the surface
-// lower than the layer's top), or resting on support deferred in the layer below. Support under
+// above the surface (no corner of the support piece lies over a point of the surface so high that
+// part material could stand above the support: the z gap and a layer over the layer's top), or
+// resting, as a whole piece, on support deferred in the layer below. 'options' gives the gap. Support under
 // the surface's projection but below the surface (under the part's overhangs, standing on the
 // bed or on lower material) is printed in its own layer like any other (docs/print_order.md).
 // The support beside a surface stays in its layers too: the reachability walk sees it
 // (slices_with_support) and keeps the head's reach of it out of the surface, so no shell is
 // printed within the head's reach of support printed before it.
 void defer_support_on_surfaces(PartSupport& support, const TriangleMesh& mesh,
-                               const std::vector<NonplanarSurface>& surfaces, const std::vector<Layer>& layers);
+                               const std::vector<NonplanarSurface>& surfaces, const std::vector<Layer>& layers,
+                               const PrintConfig& options);
 
-// Gives the deferred support of every surface that ended up rejected, and of a clipped one the
-// part outside its kept projection, back to its own layers: the planar top it stands on there is
-// printed in layer order, so the support is too. True when anything went back (the head's reach
-// must then be judged again with it in place).
-bool restore_support_off_kept(PartSupport& support, const std::vector<NonplanarSurface>& surfaces);
+// Gives the deferred support of every surface that ended up rejected back to its own layers: the
+// planar top it stands on is printed in layer order, so the support is too. Of a clipped surface,
+// the deferred support farther than 'reach_mm' (the head's reach) from what was kept goes back
+// as well: it stands on planar tops, and printed after the surface's home layer the head would
+// come down to it beside whatever was printed around it meanwhile. Nearer, it stays deferred:
+// back in its layers it would stand within the head's reach of the shells printed after it.
+void restore_support_of_rejected(PartSupport& support, const std::vector<NonplanarSurface>& surfaces,
+                                 double reach_mm);
 
 // 'slices' with the support printed with each layer added: the material the reachability walk sees.
 std::vector<ExPolygons> slices_with_support(const std::vector<ExPolygons>& slices, const PartSupport& support);
