@@ -44,9 +44,7 @@ double highest_under_bead(const SurfaceHeightField& surface, const Vec3& p, doub
 constexpr std::size_t kCornerSamples = 64;
 
 // True when every corner of 'piece' (sampled) lies over a point of 'surface' below 'z_mm': the
-// piece stands above the surface, on it or on support standing on it. (A corner just beyond the
-// surface's edge takes the edge's height: 'z_mm' is the layer's top plus the z gap and a layer,
-// the least that part material standing above the support would need.)
+// piece stands above the surface, on it or on support standing on it.
 bool stands_above(const ExPolygon& piece, const SurfaceHeightField& surface, double z_mm) {
   const auto above = [&](const Polygon& loop) {
     const std::size_t step = std::max<std::size_t>(1, loop.size() / kCornerSamples);
@@ -116,8 +114,7 @@ PartSupport plan_part_support(const PrintConfig& c, const TriangleMesh& mesh, co
 }
 
 void defer_support_on_surfaces(PartSupport& support, const TriangleMesh& mesh,
-                               const std::vector<NonplanarSurface>& surfaces, const std::vector<Layer>& layers,
-                               const PrintConfig& c) {
+                               const std::vector<NonplanarSurface>& surfaces, const std::vector<Layer>& layers) {
   if (std::none_of(support.areas.begin(), support.areas.end(), has_support)) return;
   for (const NonplanarSurface& s : surfaces) {
     if (s.verdict == SurfaceVerdict::Rejected || s.found_projection.empty()) continue;
@@ -130,8 +127,9 @@ void defer_support_on_surfaces(PartSupport& support, const TriangleMesh& mesh,
     ExPolygons below;  // the support deferred in the layer below: what stands on it waits too
     for (int i = 0; i <= deferred.home_layer && i < static_cast<int>(support.areas.size()); ++i) {
       LayerSupport& here = support.areas[static_cast<std::size_t>(i)];
-      // Part material over a support corner stands at least the z gap and a layer above its top.
-      const double top = layers[static_cast<std::size_t>(i)].top_z_mm + c.support_z_distance_mm + c.layer_height_mm;
+      // Strictly the layer's top: a thin sheet of the part (an auger's flight) stands over
+      // support less than a layer below the surface, and must find that support printed first.
+      const double top = layers[static_cast<std::size_t>(i)].top_z_mm;
       LayerSupport moved;
       moved.body = take_standing(here.body, s.found_projection, below, surface, top);
       moved.interface = take_standing(here.interface, s.found_projection, below, surface, top);

@@ -105,7 +105,7 @@ RoomPlan plan_nonplanar(const PrintConfig& c, const TriangleMesh& mesh, const He
   find.min_area_mm2 = c.nonplanar_min_area_mm2;
   find.resolution_mm = c.resolution_mm;
   result.surfaces = find_candidate_surfaces(mesh, find);
-  defer_support_on_surfaces(support, mesh, result.surfaces, result.layers, c);
+  defer_support_on_surfaces(support, mesh, result.surfaces, result.layers);
   // The check only rejects or clips candidates, so the layers their stacks may take now are all
   // that making room can change after it.
   std::vector<char> untouched(result.layers.size(), 1);

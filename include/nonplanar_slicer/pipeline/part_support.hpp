@@ -40,17 +40,16 @@ PartSupport plan_part_support(const PrintConfig& config, const TriangleMesh& mes
 
 // Moves the support that stands on a nonplanar surface of 'surfaces' (not rejected) into
 // 'support.deferred': at or below the surface's home layer, inside its found projection, and
-// above the surface (no corner of the support piece lies over a point of the surface so high that
-// part material could stand above the support: the z gap and a layer over the layer's top), or
-// resting, as a whole piece, on support deferred in the layer below. 'options' gives the gap. Support under
+// wholly above the surface (every corner of the support piece lies over a point of the surface
+// lower than the layer's top), or resting, as a whole piece, on support deferred in the layer
+// below. Support under
 // the surface's projection but below the surface (under the part's overhangs, standing on the
 // bed or on lower material) is printed in its own layer like any other (docs/print_order.md).
 // The support beside a surface stays in its layers too: the reachability walk sees it
 // (slices_with_support) and keeps the head's reach of it out of the surface, so no shell is
 // printed within the head's reach of support printed before it.
 void defer_support_on_surfaces(PartSupport& support, const TriangleMesh& mesh,
-                               const std::vector<NonplanarSurface>& surfaces, const std::vector<Layer>& layers,
-                               const PrintConfig& options);
+                               const std::vector<NonplanarSurface>& surfaces, const std::vector<Layer>& layers);
 
 // Gives the deferred support of every surface that ended up rejected back to its own layers: the
 // planar top it stands on is printed in layer order, so the support is too. Of a clipped surface,
