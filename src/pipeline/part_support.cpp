@@ -140,23 +140,24 @@ void defer_support_on_surfaces(PartSupport& support, const TriangleMesh& mesh,
   }
 }
 
-void restore_support_of_rejected(PartSupport& support, const std::vector<NonplanarSurface>& surfaces,
+void restore_support_off_kept(PartSupport& support, const std::vector<NonplanarSurface>& surfaces,
                                  double reach_mm) {
   for (DeferredSupport& d : support.deferred) {
     const auto s = std::find_if(surfaces.begin(), surfaces.end(), [&](const NonplanarSurface& x) { return x.id == d.surface_id; });
     const bool rejected = s == surfaces.end() || s->verdict == SurfaceVerdict::Rejected;
     if (!rejected && s->verdict != SurfaceVerdict::Clipped) continue;
+    // Of a rejected surface nothing is kept: all of its support goes back.
     const ExPolygons near_kept = rejected ? ExPolygons{} : offset_ex(s->projection, scaled(reach_mm));
     for (auto& [index, moved] : d.layers) {
       LayerSupport back;
-      back.body = rejected ? moved.body : diff_ex(moved.body, near_kept);
-      back.interface = rejected ? moved.interface : diff_ex(moved.interface, near_kept);
+      back.body = diff_ex(moved.body, near_kept);
+      back.interface = diff_ex(moved.interface, near_kept);
       if (back.empty()) continue;
       LayerSupport& here = support.areas[static_cast<std::size_t>(index)];
       here.body = union_ex(here.body, back.body);
       here.interface = union_ex(here.interface, back.interface);
-      moved.body = rejected ? ExPolygons{} : intersection_ex(moved.body, near_kept);
-      moved.interface = rejected ? ExPolygons{} : intersection_ex(moved.interface, near_kept);
+      moved.body = intersection_ex(moved.body, near_kept);
+      moved.interface = intersection_ex(moved.interface, near_kept);
     }
     d.layers.erase(std::remove_if(d.layers.begin(), d.layers.end(), [](const auto& l) { return l.second.empty(); }),
                    d.layers.end());

@@ -139,7 +139,7 @@ RoomPlan plan_nonplanar(const PrintConfig& c, const TriangleMesh& mesh, const He
     result.notes.push_back(only_flat ? "nonplanar: the part's upward surfaces are flat, which planar layers print exactly"
                                      : "nonplanar: every candidate surface was rejected (see the report); sliced planar");
   }
-  restore_support_of_rejected(support, result.surfaces, head ? head->reach_cells() * head->cell_mm() : 0.0);
+  restore_support_off_kept(support, result.surfaces, head ? head->reach_cells() * head->cell_mm() : 0.0);
   RoomPlan room = make_room(mesh, result.layers, result.slices, result.surfaces, c.top_solid_layers, c.layer_height_mm,
                             c.resolution_mm);
   // A lower shell the head cannot print where the top shell above it can: left out there.

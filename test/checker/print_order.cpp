@@ -19,8 +19,11 @@ std::string PrintOrderReport::summary(std::size_t max_listed) const {
 }
 
 PrintOrderReport check_print_order(const std::string& gcode, const PrintConfig& config) {
+  return check_print_order(read_moves(gcode, config.extrusion_width_mm), config);
+}
+
+PrintOrderReport check_print_order(const MoveList& moves, const PrintConfig& config) {
   const CheckOptions options = options_from(config);
-  const MoveList moves = read_moves(gcode, options.default_width_mm);
   // The cone's cells are coarser than the judgement's: a print-order break goes millimetres deep,
   // and every test's G-code passes here.
   const GridFrame frame = frame_for(moves, Vec2::Zero(), Vec2::Zero(), 0.2);

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "checker/check_options.hpp"
+#include "checker/gcode_moves.hpp"
 #include "checker/gcode_replay.hpp"
 #include "nonplanar_slicer/config/print_config.hpp"
 
@@ -24,6 +25,8 @@ struct PrintOrderReport {
 
 // Replays 'gcode' (sliced with 'config') and returns every move that breaks the invariant.
 PrintOrderReport check_print_order(const std::string& gcode, const PrintConfig& config);
+// The same for moves already read (read_moves).
+PrintOrderReport check_print_order(const MoveList& moves, const PrintConfig& config);
 
 // The same for a G-code file; throws std::invalid_argument when it cannot be read.
 PrintOrderReport check_print_order_of_file(const std::string& gcode_path, const PrintConfig& config);

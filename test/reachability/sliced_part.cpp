@@ -74,10 +74,7 @@ void expect_cli_print_order(const std::string& arguments) {
     }
   }
   if (gcode.empty()) return;
-  PrintConfig config = shipped_profile("generic_marlin");
-  if (profile != "generic_marlin") config = load_profile(resolve_profile_path(profile, default_package_dir() + "/config/printers"));
-  for (const auto& [key, value] : sets) set_option(config, key, value);
-  const PrintOrderReport order = check_print_order_of_file(gcode, config);
+  const PrintOrderReport order = check_print_order_of_file(gcode, shipped_profile(profile, sets));
   EXPECT_TRUE(order.holds()) << "print order of nps_slice " << arguments << ": " << order.summary();
 }
 

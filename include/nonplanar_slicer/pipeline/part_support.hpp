@@ -57,7 +57,7 @@ void defer_support_on_surfaces(PartSupport& support, const TriangleMesh& mesh,
 // as well: it stands on planar tops, and printed after the surface's home layer the head would
 // come down to it beside whatever was printed around it meanwhile. Nearer, it stays deferred:
 // back in its layers it would stand within the head's reach of the shells printed after it.
-void restore_support_of_rejected(PartSupport& support, const std::vector<NonplanarSurface>& surfaces,
+void restore_support_off_kept(PartSupport& support, const std::vector<NonplanarSurface>& surfaces,
                                  double reach_mm);
 
 // 'slices' with the support printed with each layer added: the material the reachability walk sees.

@@ -83,39 +83,55 @@ void write_picture(const nps::check::Judgement& j, const std::string& path) {
     }
 }
 
+// The --profile and --set options both subcommands take, and the config they give.
+struct ProfileArgs {
+  std::string profile = "generic_marlin";
+  std::vector<std::pair<std::string, std::string>> sets;
+
+  // Takes args[i] (and its value, moving 'i' on) when it is --profile or --set.
+  bool take(const std::vector<std::string>& args, std::size_t& i) {
+    if (args[i] != "--profile" && args[i] != "--set") return false;
+    if (i + 1 >= args.size()) throw std::invalid_argument(args[i] + " needs a value");
+    const std::string& value = args[++i];
+    if (args[i - 1] == "--profile") {
+      profile = value;
+      return true;
+    }
+    const std::size_t eq = value.find('=');
+    if (eq == std::string::npos) throw std::invalid_argument("--set takes key=value, got '" + value + "'");
+    sets.emplace_back(value.substr(0, eq), value.substr(eq + 1));
+    return true;
+  }
+
+  nps::PrintConfig config() const {
+    nps::PrintConfig c = nps::load_profile(nps::resolve_profile_path(profile, nps::default_package_dir() + "/config/printers"));
+    for (const auto& [k, v] : sets) nps::set_option(c, k, v);
+    return c;
+  }
+};
+
+std::string read_gcode_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::invalid_argument("cannot read G-code file '" + path + "'");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 // What the combination matrix asks of every G-code, ours or PrusaSlicer's (bench/corpus).
 int replay(const std::vector<std::string>& args) {
   if (args.empty()) throw std::invalid_argument("replay needs GCODE");
-  std::string profile = "generic_marlin";
-  std::vector<std::pair<std::string, std::string>> sets;
+  ProfileArgs profile;
   std::size_t shown = 3;
   for (std::size_t i = 1; i < args.size(); ++i) {
-    const auto value = [&]() {
-      if (i + 1 >= args.size()) throw std::invalid_argument(args[i] + " needs a value");
-      return args[++i];
-    };
-    if (args[i] == "--profile") {
-      profile = value();
-    } else if (args[i] == "--set") {
-      const std::string kv = value();
-      const std::size_t eq = kv.find('=');
-      if (eq == std::string::npos) throw std::invalid_argument("--set takes key=value, got '" + kv + "'");
-      sets.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
-    } else if (args[i] == "--violations") {
-      shown = std::stoul(value());
-    } else {
-      throw std::invalid_argument("unknown argument '" + args[i] + "'");
-    }
+    if (profile.take(args, i)) continue;
+    if (args[i] != "--violations" || i + 1 >= args.size())
+      throw std::invalid_argument(args[i] == "--violations" ? "--violations needs a value" : "unknown argument '" + args[i] + "'");
+    shown = std::stoul(args[++i]);
   }
-  nps::PrintConfig config =
-      nps::load_profile(nps::resolve_profile_path(profile, nps::default_package_dir() + "/config/printers"));
-  for (const auto& [k, v] : sets) nps::set_option(config, k, v);
-  std::ifstream in(args[0], std::ios::binary);
-  if (!in) throw std::invalid_argument("cannot read G-code file '" + args[0] + "'");
-  std::stringstream text;
-  text << in.rdbuf();
-  const nps::check::PrintOrderReport order = nps::check::check_print_order(text.str(), config);
-  const nps::check::MoveList moves = nps::check::read_moves(text.str(), config.extrusion_width_mm);
+  const nps::PrintConfig config = profile.config();
+  const nps::check::MoveList moves = nps::check::read_moves(read_gcode_file(args[0]), config.extrusion_width_mm);
+  const nps::check::PrintOrderReport order = nps::check::check_print_order(moves, config);
   nps::check::BeadSupportOptions o;
   o.layer_height_mm = config.layer_height_mm;
   o.first_layer_height_mm = config.first_layer_height_mm;
@@ -146,8 +162,7 @@ int replay(const std::vector<std::string>& args) {
 
 int judge(const std::vector<std::string>& args) {
   if (args.size() < 2) throw std::invalid_argument("judge needs MODEL and GCODE");
-  std::string profile = "generic_marlin";
-  std::vector<std::pair<std::string, std::string>> sets;
+  ProfileArgs profile;
   bool reach = true;
   std::size_t shown = 5;
   std::string image;
@@ -156,14 +171,9 @@ int judge(const std::vector<std::string>& args) {
       if (i + 1 >= args.size()) throw std::invalid_argument(args[i] + " needs a value");
       return args[++i];
     };
-    if (args[i] == "--profile")
-      profile = value();
-    else if (args[i] == "--set") {
-      const std::string kv = value();
-      const std::size_t eq = kv.find('=');
-      if (eq == std::string::npos) throw std::invalid_argument("--set takes key=value, got '" + kv + "'");
-      sets.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
-    } else if (args[i] == "--no-reach")
+    if (profile.take(args, i))
+      continue;
+    else if (args[i] == "--no-reach")
       reach = false;
     else if (args[i] == "--collisions")
       shown = std::stoul(value());
@@ -172,17 +182,12 @@ int judge(const std::vector<std::string>& args) {
     else
       throw std::invalid_argument("unknown argument '" + args[i] + "'");
   }
-  nps::PrintConfig config =
-      nps::load_profile(nps::resolve_profile_path(profile, nps::default_package_dir() + "/config/printers"));
-  for (const auto& [k, v] : sets) nps::set_option(config, k, v);
+  const nps::PrintConfig config = profile.config();
   nps::MeshReport report;
   nps::TriangleMesh mesh = nps::load_mesh(args[0], &report);
   nps::place_part(mesh, config);
-  std::ifstream in(args[1], std::ios::binary);
-  if (!in) throw std::invalid_argument("cannot read G-code file '" + args[1] + "'");
-  std::stringstream text;
-  text << in.rdbuf();
-  const nps::check::Judgement j = nps::check::judge(mesh, text.str(), nps::check::options_from(config), reach);
+  const std::string text = read_gcode_file(args[1]);
+  const nps::check::Judgement j = nps::check::judge(mesh, text, nps::check::options_from(config), reach);
   std::printf(
       "collisions=%zu reachable_mm2=%.1f kept_mm2=%.1f kept_unreachable_mm2=%.1f ratio=%.3f path_error_mean_mm=%.4f "
       "path_error_max_mm=%.3f top_error_mean_mm=%.4f top_error_max_mm=%.3f upward_top_error_mean_mm=%.4f "
